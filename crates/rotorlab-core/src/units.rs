@@ -104,6 +104,8 @@ pub enum Quantity {
     Temperature,
     /// W
     Power,
+    /// m/s² (gravity)
+    Acceleration,
     /// dimensionless
     Dimensionless,
 }
@@ -130,6 +132,7 @@ impl Quantity {
             Quantity::Viscosity => VISC,
             Quantity::Temperature => TEMP,
             Quantity::Power => POWER,
+            Quantity::Acceleration => Dim::new(0, 1, -2, 0, 0),
             Quantity::Dimensionless => NONE,
         }
     }
@@ -166,6 +169,7 @@ impl Quantity {
             Quantity::Viscosity => "dynamic viscosity",
             Quantity::Temperature => "temperature",
             Quantity::Power => "power",
+            Quantity::Acceleration => "acceleration",
             Quantity::Dimensionless => "dimensionless number",
         }
     }
@@ -192,6 +196,7 @@ impl Quantity {
             Quantity::Viscosity => "Pa*s",
             Quantity::Temperature => "K",
             Quantity::Power => "W",
+            Quantity::Acceleration => "m/s^2",
             Quantity::Dimensionless => "",
         }
     }
@@ -219,6 +224,7 @@ impl Quantity {
             Quantity::Viscosity => "Pa*s, cP, reyn",
             Quantity::Temperature => "degC, K, degF",
             Quantity::Power => "W, kW, MW, hp",
+            Quantity::Acceleration => "m/s^2, ft/s^2",
             Quantity::Dimensionless => "no unit",
         }
     }

@@ -312,13 +312,37 @@ pub fn check_speeds(speeds: &[f64]) -> Result<(), LateralError> {
     Ok(())
 }
 
-/// Unbalance response of `model` over `speeds` (rad/s, increasing).
-pub fn unbalance_response(
+/// The full DOF solution at speed `w` (rad/s) for the unbalances of `opts`.
+fn solve_one(
     model: &RotorModel,
-    speeds: &[f64],
+    asm: &Assembly,
+    lu: &mut ComplexSolver,
+    z: &mut Vec<c64>,
     opts: &UnbalanceOptions,
-) -> Result<UnbalanceResult, LateralError> {
-    check_speeds(speeds)?;
+    w: f64,
+) -> Result<(Vec<c64>, Vec<Warning>), LateralError> {
+    let f = unbalance_force(model, asm.ndof, opts, w);
+    let warnings = asm.dynamic_stiffness_into(model, w, w, z)?;
+    let mut x = f;
+    if x.iter().any(|v| v.norm() > 0.0) {
+        let what = || format!("unbalance response at {:.1} rpm", rad_s_to_rpm(w));
+        lu.factor(z)
+            .map_err(|e| LateralError::analysis(what(), e))?;
+        lu.solve(&mut x);
+        if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+            return Err(LateralError::analysis(
+                what(),
+                rotorlab_core::CoreError::Singular {
+                    what: "dynamic stiffness".into(),
+                    hint: "the speed coincides with an undamped natural frequency".into(),
+                },
+            ));
+        }
+    }
+    Ok((x, warnings))
+}
+
+fn check_unbalances(model: &RotorModel, opts: &UnbalanceOptions) -> Result<(), LateralError> {
     if opts.unbalances.is_empty() && opts.moments.is_empty() {
         return Err(LateralError::invalid("unbalance", "no unbalance given"));
     }
@@ -343,6 +367,36 @@ pub fn unbalance_response(
             ));
         }
     }
+    Ok(())
+}
+
+/// Deflected shape and shaft internal forces (shear, bending moment) of the unbalance
+/// response at one speed (rad/s).
+pub fn unbalance_shape(
+    model: &RotorModel,
+    speed: f64,
+    opts: &UnbalanceOptions,
+) -> Result<(super::shape::DeflectedShape, Vec<Warning>), LateralError> {
+    check_speeds(&[speed])?;
+    check_unbalances(model, opts)?;
+    let asm = Assembly::new(model)?;
+    let mut lu = ComplexSolver::new(&asm)?;
+    let mut z = Vec::new();
+    let (x, warnings) = solve_one(model, &asm, &mut lu, &mut z, opts, speed)?;
+    Ok((
+        super::shape::deflected_shape(model, speed, speed, &x),
+        warnings,
+    ))
+}
+
+/// Unbalance response of `model` over `speeds` (rad/s, increasing).
+pub fn unbalance_response(
+    model: &RotorModel,
+    speeds: &[f64],
+    opts: &UnbalanceOptions,
+) -> Result<UnbalanceResult, LateralError> {
+    check_speeds(speeds)?;
+    check_unbalances(model, opts)?;
     for p in &opts.probes {
         check_node(model, p.node, &format!("probe '{}'", p.label), false)?;
         if !p.angle.is_finite() {
@@ -368,7 +422,6 @@ pub fn unbalance_response(
         None => (0..model.n_nodes()).collect(),
     };
     let asm = Assembly::new(model)?;
-    let n = asm.ndof;
     let solver = ComplexSolver::new(&asm)?;
     let threads = if opts.parallel {
         rayon::current_num_threads().max(1)
@@ -383,27 +436,7 @@ pub fn unbalance_response(
         let mut out = Vec::with_capacity(part.len());
         let mut z = Vec::with_capacity(asm.pattern.nnz());
         for &w in part {
-            let f = unbalance_force(model, n, opts, w);
-            let warnings = asm.dynamic_stiffness_into(model, w, w, &mut z)?;
-            let mut x = f;
-            if x.iter().any(|v| v.norm() > 0.0) {
-                lu.factor(&z).map_err(|e| {
-                    LateralError::analysis(
-                        format!("unbalance response at {:.1} rpm", rad_s_to_rpm(w)),
-                        e,
-                    )
-                })?;
-                lu.solve(&mut x);
-                if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
-                    return Err(LateralError::analysis(
-                        format!("unbalance response at {:.1} rpm", rad_s_to_rpm(w)),
-                        rotorlab_core::CoreError::Singular {
-                            what: "dynamic stiffness".into(),
-                            hint: "the speed coincides with an undamped natural frequency".into(),
-                        },
-                    ));
-                }
-            }
+            let (x, warnings) = solve_one(model, &asm, &mut lu, &mut z, opts, w)?;
             let row = nodes
                 .iter()
                 .map(|&nd| {
