@@ -5,6 +5,7 @@
 
 mod commands;
 mod output;
+mod specs;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -28,6 +29,14 @@ enum Command {
     Campbell(commands::campbell::Args),
     /// Undamped critical speed map against support stiffness
     Ucs(commands::ucs::Args),
+    /// Unbalance response over speed: probes (amplitude, phase lag), orbits, Bode/polar plots
+    Unbalance(commands::unbalance::Args),
+    /// Frequency response functions (or response to harmonic forces) at a fixed speed or synchronous
+    Frf(commands::frf::Args),
+    /// Static deflection, bearing reactions, shear force and bending moment under gravity and loads
+    Static(commands::statics::Args),
+    /// Log decrement of every mode against speed, instability thresholds, cross-coupling sweep
+    Stability(commands::stability::Args),
     /// Convert a ROSS-saved rotor (or a native model) to the native TOML/JSON format
     Convert(commands::convert::Args),
     /// Describe a model: nodes, elements, components, DOFs
@@ -88,6 +97,10 @@ fn main() -> ExitCode {
         Command::Modal(a) => commands::modal::run(a, &ctx),
         Command::Campbell(a) => commands::campbell::run(a, &ctx),
         Command::Ucs(a) => commands::ucs::run(a, &ctx),
+        Command::Unbalance(a) => commands::unbalance::run(a, &ctx),
+        Command::Frf(a) => commands::frf::run(a, &ctx),
+        Command::Static(a) => commands::statics::run(a, &ctx),
+        Command::Stability(a) => commands::stability::run(a, &ctx),
         Command::Convert(a) => commands::convert::run(a, &ctx),
         Command::Info(a) => commands::info::run(a, &ctx),
         Command::Linear(a) => commands::linear::run(a, &ctx),

@@ -6,6 +6,8 @@
 //! bearing stiffness overlaid. Units are in every axis label (rpm for speeds, Hz for
 //! frequencies, N/m for stiffness).
 
+pub mod forced;
 pub mod lateral;
+pub mod stability;
 
 pub use rotorlab_plot::{Chart, Figure, PlotError, render_figure_svg, render_svg};

@@ -1,6 +1,7 @@
 //! Analyses of the lateral model.
 
 pub mod campbell;
+pub mod frf;
 pub mod modal;
 pub mod response;
 pub mod shape;

@@ -522,7 +522,8 @@ pub fn unbalance_response(
             ProbeResponse {
                 label: p.label.clone(),
                 node: p.node,
-                angle_deg: p.angle.to_degrees(),
+                // degrees as given (30° → rad → deg is 29.999999999999996 in floating point)
+                angle_deg: (p.angle.to_degrees() * 1e9).round() / 1e9,
                 amplitude_m: amp,
                 amplitude_convention: opts.amplitude,
                 phase_lag_deg: lag,

@@ -12,6 +12,7 @@ use crate::error::LateralError;
 use crate::model::{ConnectionKind, RotorModel};
 use faer::c64;
 use rotorlab_core::Warning;
+use rotorlab_core::coeff::CoefficientModel;
 use rotorlab_core::eigen::{EigenPair, Tolerances, classify};
 use rotorlab_core::roots::brent;
 use rotorlab_core::tracking::mac;
@@ -72,11 +73,24 @@ pub fn destabilizing_elements(model: &RotorModel) -> Vec<String> {
         ));
     }
     for c in &model.connections {
-        let (co, _) = match c.coefficients.at(0.0) {
-            Ok(v) => v,
-            Err(_) => continue,
+        // the largest skew-symmetric stiffness over a table's speeds (at 0 for constants)
+        let speeds: Vec<f64> = match &c.coefficients {
+            CoefficientModel::Table(t) => t.speeds().to_vec(),
+            CoefficientModel::Constant(_) => vec![0.0],
         };
-        let skew = co.k[0][1] - co.k[1][0];
+        let mut co = rotorlab_core::coeff::Coefficients::default();
+        let mut skew: f64 = 0.0;
+        let mut at = 0.0;
+        for s in speeds {
+            if let Ok((v, _)) = c.coefficients.at(s) {
+                let k = v.k[0][1] - v.k[1][0];
+                if k.abs() > skew.abs() || (s == 0.0 && skew == 0.0) {
+                    skew = k;
+                    co = v;
+                    at = s;
+                }
+            }
+        }
         if c.kind == ConnectionKind::CrossCoupling {
             out.push(format!(
                 "cross-coupling '{}' at node {}: Q = {:.4e} N/m",
@@ -93,9 +107,9 @@ pub fn destabilizing_elements(model: &RotorModel) -> Vec<String> {
                 c.name,
                 c.node,
                 if c.coefficients.is_speed_dependent() {
-                    " at its lowest tabulated speed"
+                    format!(" (largest in its table, at {:.0} rpm)", rad_s_to_rpm(at))
                 } else {
-                    ""
+                    String::new()
                 }
             ));
         }

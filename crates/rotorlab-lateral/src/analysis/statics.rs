@@ -31,6 +31,16 @@ pub enum Supports {
     Rigid,
 }
 
+impl Supports {
+    /// Label ("model", "rigid").
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Supports::Model => "model",
+            Supports::Rigid => "rigid",
+        }
+    }
+}
+
 /// A static force on a node (N), in x and y.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Load {
