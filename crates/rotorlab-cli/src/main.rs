@@ -37,6 +37,10 @@ enum Command {
     Static(commands::statics::Args),
     /// Log decrement of every mode against speed, instability thresholds, cross-coupling sweep
     Stability(commands::stability::Args),
+    /// API 617 / API 684 lateral analysis: unbalance cases, AF, separation margins, limits, Level I
+    Api617(commands::api617::Args),
+    /// ISO 21940-11 permissible residual unbalance for a balance grade, split over two planes
+    Iso21940(commands::iso21940::Args),
     /// Convert a ROSS-saved rotor (or a native model) to the native TOML/JSON format
     Convert(commands::convert::Args),
     /// Describe a model: nodes, elements, components, DOFs
@@ -101,6 +105,8 @@ fn main() -> ExitCode {
         Command::Frf(a) => commands::frf::run(a, &ctx),
         Command::Static(a) => commands::statics::run(a, &ctx),
         Command::Stability(a) => commands::stability::run(a, &ctx),
+        Command::Api617(a) => commands::api617::run(a, &ctx),
+        Command::Iso21940(a) => commands::iso21940::run(a, &ctx),
         Command::Convert(a) => commands::convert::run(a, &ctx),
         Command::Info(a) => commands::info::run(a, &ctx),
         Command::Linear(a) => commands::linear::run(a, &ctx),

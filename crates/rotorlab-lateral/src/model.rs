@@ -98,6 +98,76 @@ pub struct AnalysisDefaults {
     pub orders: Option<Vec<f64>>,
 }
 
+/// The kind of machine, for the API 617 stage cross-coupling factor `B`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Machine {
+    /// centrifugal compressor (`B = 3`)
+    #[default]
+    Compressor,
+    /// turbine (`B = 1.5`)
+    Turbine,
+}
+
+impl Machine {
+    /// The factor `B` of the API 617 Level I formula.
+    pub fn api_b(self) -> f64 {
+        match self {
+            Machine::Compressor => 3.0,
+            Machine::Turbine => 1.5,
+        }
+    }
+}
+
+/// An impeller or turbine stage: the data of the API 617 anticipated cross-coupling.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stage {
+    /// name
+    pub name: String,
+    /// shaft node
+    pub node: usize,
+    /// rated stage power, W
+    pub power_w: f64,
+    /// impeller (or blade pitch) diameter, m
+    pub diameter_m: f64,
+    /// minimum of diffuser and impeller discharge width (or blade height), m
+    pub height_m: f64,
+    /// discharge over suction gas density (1 for turbines)
+    pub density_ratio: f64,
+}
+
+/// A close-clearance location (seal, impeller eye, balance piston).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Clearance {
+    /// name
+    pub name: String,
+    /// shaft node
+    pub node: usize,
+    /// axial position, m
+    pub z_m: f64,
+    /// minimum diametral running clearance, m
+    pub diametral_m: f64,
+}
+
+/// Design data of the machine (`[design]` in the model file).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Design {
+    /// machine kind
+    pub machine: Machine,
+    /// minimum operating speed, rad/s
+    pub min_speed: Option<f64>,
+    /// maximum continuous speed, rad/s
+    pub max_continuous_speed: Option<f64>,
+    /// trip speed, rad/s
+    pub trip_speed: Option<f64>,
+    /// average gas density, kg/m³ (for the API 617 CSR screen)
+    pub gas_density: Option<f64>,
+    /// impeller or turbine stages
+    pub stages: Vec<Stage>,
+    /// close-clearance locations
+    pub clearances: Vec<Clearance>,
+}
+
 /// A lateral rotor–bearing–support model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RotorModel {
@@ -119,6 +189,9 @@ pub struct RotorModel {
     pub damping: RotorDamping,
     /// analysis defaults
     pub analysis: AnalysisDefaults,
+    /// design data: operating speeds, stages and close clearances (for design checks such as
+    /// the API 617 analysis)
+    pub design: Design,
     /// notes from reading the model (e.g. how a ROSS feature was mapped)
     pub warnings: Vec<rotorlab_core::Warning>,
 }
@@ -170,6 +243,33 @@ impl RotorModel {
             .map(|p| 0.5 * (p.mass.0 + p.mass.1))
             .sum();
         shaft + disks + pm
+    }
+
+    /// Axial position of the rotor's centre of mass, m (shaft elements at their mid-length —
+    /// exact for uniform elements, within the element length for tapered ones — disks and
+    /// shaft point masses).
+    pub fn mass_center(&self) -> f64 {
+        let mut m = 0.0;
+        let mut mz = 0.0;
+        for e in &self.elements {
+            let z = 0.5 * (self.nodes_z[e.left] + self.nodes_z[e.left + 1]);
+            m += e.mass();
+            mz += e.mass() * z;
+        }
+        for d in &self.disks {
+            m += d.mass;
+            mz += d.mass * self.nodes_z[d.node];
+        }
+        for p in self
+            .point_masses
+            .iter()
+            .filter(|p| self.is_shaft_node(p.node))
+        {
+            let pm = 0.5 * (p.mass.0 + p.mass.1);
+            m += pm;
+            mz += pm * self.nodes_z[p.node];
+        }
+        if m > 0.0 { mz / m } else { 0.5 * self.length() }
     }
 
     /// Rotor length (first to last shaft node), m.

@@ -7,12 +7,12 @@ use crate::elements::shaft::{Beam, Formulation, Layer, MassModel, ShaftElement, 
 use crate::error::LateralError;
 use crate::material::{self, Material};
 use crate::model::{
-    AnalysisDefaults, Connection, ConnectionKind, Disk, ExtraNode, PointMass, RotorDamping,
-    RotorModel,
+    AnalysisDefaults, Clearance, Connection, ConnectionKind, Design, Disk, ExtraNode, Machine,
+    PointMass, RotorDamping, RotorModel, Stage,
 };
 use rotorlab_core::coeff::{COEFF_NAMES, CoefficientModel, CoefficientTable, Coefficients};
 use rotorlab_core::interp::{Extrapolation, Method as Interp};
-use rotorlab_core::units::{Quantity, Value, parse_list};
+use rotorlab_core::units::{Quantity, Value, parse_list, rad_s_to_rpm};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
@@ -62,6 +62,77 @@ pub struct RawModel {
     /// analysis defaults
     #[serde(skip_serializing_if = "Option::is_none")]
     pub analysis: Option<RawAnalysis>,
+    /// design data: operating speeds, stages, close clearances
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<RawDesign>,
+}
+
+/// `[design]`: what the machine is and how it runs, for design checks (API 617).
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDesign {
+    /// "compressor" (default) or "turbine"
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub machine: Option<String>,
+    /// minimum operating speed
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min_speed: Option<Value>,
+    /// maximum continuous speed
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_continuous_speed: Option<Value>,
+    /// trip speed
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trip_speed: Option<Value>,
+    /// average gas density
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gas_density: Option<Value>,
+    /// stages
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stages: Vec<RawStage>,
+    /// close clearances
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clearances: Vec<RawClearance>,
+}
+
+/// `[[design.stages]]`
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawStage {
+    /// name
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// shaft node
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub node: Option<usize>,
+    /// axial position
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub z: Option<Value>,
+    /// rated stage power
+    pub power: Value,
+    /// impeller diameter
+    pub diameter: Value,
+    /// discharge width
+    pub height: Value,
+    /// discharge/suction density ratio (default 1)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub density_ratio: Option<f64>,
+}
+
+/// `[[design.clearances]]`
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawClearance {
+    /// name
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// shaft node
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub node: Option<usize>,
+    /// axial position
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub z: Option<Value>,
+    /// minimum diametral running clearance
+    pub clearance: Value,
 }
 
 /// `[elements]` and per-section formulation overrides.
@@ -1310,6 +1381,14 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
     for (i, b) in raw.cross_coupling.iter().enumerate() {
         collect_z(&b.z, format!("cross_coupling[{i}]"))?;
     }
+    if let Some(d) = &raw.design {
+        for (i, x) in d.stages.iter().enumerate() {
+            collect_z(&x.z, format!("design.stages[{i}]"))?;
+        }
+        for (i, x) in d.clearances.iter().enumerate() {
+            collect_z(&x.z, format!("design.clearances[{i}]"))?;
+        }
+    }
     for (zz, _) in &component_z {
         zs.push(*zz);
     }
@@ -1629,6 +1708,10 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             },
         },
     };
+    let design = match &raw.design {
+        None => Design::default(),
+        Some(d) => design(&ctx, d, &node_at, &nodes_z)?,
+    };
     Ok(RotorModel {
         name: raw.name.clone().unwrap_or_else(|| {
             std::path::Path::new(file)
@@ -1644,7 +1727,117 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         extra_nodes,
         damping,
         analysis,
+        design,
         warnings: Vec::new(),
+    })
+}
+
+/// Resolves a component's `node` or `z` to a shaft node.
+type NodeAt<'a> = dyn Fn(Option<usize>, &Option<Value>, &str) -> Result<usize, LateralError> + 'a;
+
+fn design(
+    ctx: &Ctx,
+    d: &RawDesign,
+    node_at: &NodeAt,
+    nodes_z: &[f64],
+) -> Result<Design, LateralError> {
+    let machine = match d.machine.as_deref().map(|m| m.to_ascii_lowercase()) {
+        None => Machine::Compressor,
+        Some(m) if m == "compressor" => Machine::Compressor,
+        Some(m) if m == "turbine" => Machine::Turbine,
+        Some(m) => {
+            return Err(ctx.err(
+                "design.machine",
+                format!("unknown machine '{m}'; expected \"compressor\" or \"turbine\""),
+            ));
+        }
+    };
+    let speed = |v: &Option<Value>, f: &str| -> Result<Option<f64>, LateralError> {
+        match ctx.opt(v, Quantity::AngularSpeed, f)? {
+            Some(s) => Ok(Some(ctx.positive(s, f, "speed")?)),
+            None => Ok(None),
+        }
+    };
+    let min_speed = speed(&d.min_speed, "design.min_speed")?;
+    let mcs = speed(&d.max_continuous_speed, "design.max_continuous_speed")?;
+    let trip = speed(&d.trip_speed, "design.trip_speed")?;
+    if let (Some(lo), Some(hi)) = (min_speed, mcs)
+        && hi < lo
+    {
+        return Err(ctx.err(
+            "design.max_continuous_speed",
+            format!(
+                "{:.1} rpm is below the minimum operating speed {:.1} rpm",
+                rad_s_to_rpm(hi),
+                rad_s_to_rpm(lo)
+            ),
+        ));
+    }
+    if let (Some(t), Some(hi)) = (trip, mcs)
+        && t < hi
+    {
+        return Err(ctx.err(
+            "design.trip_speed",
+            format!(
+                "{:.1} rpm is below the maximum continuous speed {:.1} rpm",
+                rad_s_to_rpm(t),
+                rad_s_to_rpm(hi)
+            ),
+        ));
+    }
+    let gas_density = match ctx.opt(&d.gas_density, Quantity::Density, "design.gas_density")? {
+        Some(r) => Some(ctx.nonneg(r, "design.gas_density", "gas density")?),
+        None => None,
+    };
+    let mut stages = Vec::new();
+    for (i, x) in d.stages.iter().enumerate() {
+        let f = format!("design.stages[{i}]");
+        let node = node_at(x.node, &x.z, &f)?;
+        let power_w = ctx.si(&x.power, Quantity::Power, &format!("{f}.power"))?;
+        let diameter_m = ctx.si(&x.diameter, Quantity::Length, &format!("{f}.diameter"))?;
+        let height_m = ctx.si(&x.height, Quantity::Length, &format!("{f}.height"))?;
+        let density_ratio = x.density_ratio.unwrap_or(1.0);
+        ctx.nonneg(power_w, &format!("{f}.power"), "stage power")?;
+        ctx.positive(diameter_m, &format!("{f}.diameter"), "impeller diameter")?;
+        ctx.positive(height_m, &format!("{f}.height"), "discharge width")?;
+        if !(density_ratio.is_finite() && density_ratio > 0.0) {
+            return Err(ctx.err(
+                &format!("{f}.density_ratio"),
+                format!("density ratio must be > 0, got {density_ratio}"),
+            ));
+        }
+        stages.push(Stage {
+            name: x.name.clone().unwrap_or_else(|| format!("stage {}", i + 1)),
+            node,
+            power_w,
+            diameter_m,
+            height_m,
+            density_ratio,
+        });
+    }
+    let mut clearances = Vec::new();
+    for (i, x) in d.clearances.iter().enumerate() {
+        let f = format!("design.clearances[{i}]");
+        let node = node_at(x.node, &x.z, &f)?;
+        let c = ctx.si(&x.clearance, Quantity::Length, &format!("{f}.clearance"))?;
+        clearances.push(Clearance {
+            name: x
+                .name
+                .clone()
+                .unwrap_or_else(|| format!("clearance {}", i + 1)),
+            node,
+            z_m: nodes_z[node],
+            diametral_m: ctx.positive(c, &format!("{f}.clearance"), "diametral clearance")?,
+        });
+    }
+    Ok(Design {
+        machine,
+        min_speed,
+        max_continuous_speed: mcs,
+        trip_speed: trip,
+        gas_density,
+        stages,
+        clearances,
     })
 }
 

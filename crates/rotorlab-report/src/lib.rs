@@ -6,6 +6,7 @@
 //! bearing stiffness overlaid. Units are in every axis label (rpm for speeds, Hz for
 //! frequencies, N/m for stiffness).
 
+pub mod api617;
 pub mod forced;
 pub mod lateral;
 pub mod stability;

@@ -1,10 +1,12 @@
 //! One module per subcommand.
 
+pub mod api617;
 pub mod campbell;
 pub mod convert;
 pub mod demo;
 pub mod frf;
 pub mod info;
+pub mod iso21940;
 pub mod linear;
 pub mod modal;
 pub mod stability;

@@ -1,5 +1,6 @@
 //! Analyses of the lateral model.
 
+pub mod api617;
 pub mod campbell;
 pub mod frf;
 pub mod modal;

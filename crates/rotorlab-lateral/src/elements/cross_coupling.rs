@@ -47,17 +47,19 @@ pub fn api_stage(
     speed_rpm: f64,
     density_ratio: f64,
 ) -> Result<f64, LateralError> {
-    let p = check(power, "api.power", false)?;
-    let b = check(b, "api.b", true)?;
-    let d = check(diameter, "api.diameter", true)?;
-    let h = check(height, "api.height", true)?;
-    let n = check(speed_rpm, "api.speed", true)?;
-    let r = check(density_ratio, "api.density_ratio", true)?;
-    Ok(p * b * API_C / (d * h * n) * r)
+    rotorlab_standards::api617::stage_cross_coupling(
+        power,
+        b,
+        diameter,
+        height,
+        speed_rpm,
+        density_ratio,
+    )
+    .map_err(|e| LateralError::invalid("api", e.to_string()))
 }
 
 /// The constant `C` of the API 617 Level I formula in SI units (9.55 ≈ 60/2π).
-pub const API_C: f64 = 9.55;
+pub const API_C: f64 = rotorlab_standards::api617::LEVEL1_C;
 
 #[cfg(test)]
 mod tests {

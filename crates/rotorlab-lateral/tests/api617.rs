@@ -1,0 +1,245 @@
+//! The API 617 lateral analysis on a Jeffcott rotor whose shaft is nearly massless (2.5e-7 kg
+//! against a 10 kg disk at 1e-3 kg/m³: negligible, yet heavy enough for the eigen-solver; a
+//! massless shaft would be condensed), so that the FE model is one DOF per direction at the
+//! disk: the amplification factor, the applied
+//! unbalance, the clearance check, `Q_0`, `δ(Q_A)` and the critical speed ratio are compared
+//! with the closed forms of that system.
+
+use faer::c64;
+use rotorlab_lateral::analysis::api617::{Api617Options, api617};
+use rotorlab_lateral::native::parse;
+use rotorlab_standards::api617 as api;
+use std::f64::consts::PI;
+
+const E: f64 = 211e9;
+const L: f64 = 0.8;
+const M: f64 = 10.0;
+const KB: f64 = 1e9;
+const ZETA: f64 = 0.05;
+
+fn stiffness() -> (f64, f64) {
+    let i = PI * 0.02f64.powi(4) / 64.0;
+    let ks = 48.0 * E * i / L.powi(3);
+    // disk flexibility: shaft plus the mean of the two bearings' deflections
+    (ks, 1.0 / (1.0 / ks + 0.5 / KB))
+}
+
+fn model(extra: &str) -> rotorlab_lateral::RotorModel {
+    let (_, k) = stiffness();
+    let c = 2.0 * ZETA * (k * M).sqrt();
+    let text = format!(
+        r#"
+name = "api jeffcott"
+[elements]
+beam = "euler-bernoulli"
+rotary_inertia = false
+gyroscopic = false
+[[materials]]
+name = "light"
+E = "{E} Pa"
+nu = 0.3
+density = "1e-3 kg/m^3"
+[[shaft]]
+length = "{L} m"
+od = "20 mm"
+material = "light"
+elements = 8
+[[disks]]
+name = "impeller"
+z = "0.4 m"
+mass = "{M} kg"
+[[bearings]]
+name = "left"
+z = "0 m"
+k = "{KB} N/m"
+[[bearings]]
+name = "right"
+z = "{L} m"
+k = "{KB} N/m"
+[[bearings]]
+name = "damper"
+z = "0.4 m"
+c = "{c} N*s/m"
+[design]
+min_speed = "2000 rpm"
+max_continuous_speed = "3000 rpm"
+[[design.stages]]
+name = "impeller"
+z = "0.4 m"
+power = "2 kW"
+diameter = "0.3 m"
+height = "0.02 m"
+density_ratio = 1.2
+[[design.clearances]]
+name = "eye seal"
+z = "0.4 m"
+clearance = "0.3 mm"
+{extra}
+"#
+    );
+    parse(&text, "api.toml").unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn jeffcott_api_analysis_matches_closed_forms() {
+    let m = model("");
+    let opts = Api617Options::from_model(&m).unwrap();
+    let r = api617(&m, &opts).unwrap();
+    let (ks, k) = stiffness();
+    let c = 2.0 * ZETA * (k * M).sqrt();
+    let wn = (k / M).sqrt();
+    assert_eq!(r.cases.len(), 1, "{:?}", r.warnings);
+    let case = &r.cases[0];
+    // critical speed = √(k/m) (undamped; the damped 1× crossing of the Campbell diagram)
+    assert!(
+        rel(case.critical_speed_rpm, wn * 30.0 / PI) < 0.01,
+        "{}",
+        case.critical_speed_rpm
+    );
+    // journal loads carry the disk weight; U = 2 × 6350 W/N at the disk (the antinode)
+    let w: f64 = r.journals.iter().map(|j| j.w_kg).sum();
+    // (plus the 2.5e-7 kg shaft)
+    assert!(rel(w, M) < 1e-7, "{w}");
+    assert_eq!(case.unbalances.len(), 1);
+    assert_eq!(case.unbalances[0].node, 4);
+    let u_g_mm = 2.0 * 6350.0 * w / 3000.0;
+    assert!(rel(case.unbalances[0].magnitude_g_mm, u_g_mm) < 1e-12);
+    assert!(rel(u_g_mm, 2.0 * 6350.0 * M / 3000.0) < 1e-7);
+    // the 1-DOF unbalance response on the same speed grid: |X| = meΩ²/|k − mΩ² + icΩ|
+    let me = u_g_mm * 1e-6;
+    let x = |w: f64| me * w * w / c64::new(k - M * w * w, c * w).norm();
+    let rpm = &case.speeds_rpm;
+    let disk: Vec<f64> = rpm.iter().map(|n| 2e6 * x(n * PI / 30.0)).collect();
+    // bearing probes read the bearing deflection k X / (2 KB)
+    let bearing: Vec<f64> = disk.iter().map(|d| d * k / (2.0 * KB)).collect();
+    let kpk = (1..bearing.len() - 1)
+        .max_by(|a, b| bearing[*a].total_cmp(&bearing[*b]))
+        .unwrap();
+    let h = api::half_power(rpm, &bearing, kpk).unwrap();
+    let af = case.amplification_factor.unwrap();
+    assert!(rel(af, h.af) < 1e-6, "AF {af} vs closed form {}", h.af);
+    // ≈ 1/(2ζ) (half-power on the unbalance response: O(ζ) and grid error, 3 %)
+    assert!(rel(af, 1.0 / (2.0 * ZETA)) < 0.03, "{af}");
+    assert!(rel(case.peak_speed_rpm.unwrap(), h.peak_speed) < 1e-6);
+    // below the minimum speed 2000 rpm: actual margin (2000 − Nc)/2000, required from AF
+    let req = api::required_separation_margin(af).unwrap().unwrap();
+    assert!(rel(case.required_margin_pct.unwrap(), req.below_min_speed_pct) < 1e-12);
+    let actual = 100.0 * (2000.0 - h.peak_speed) / 2000.0;
+    assert!(rel(case.actual_margin_pct.unwrap(), actual) < 1e-6);
+    assert_eq!(case.margin_pass, actual >= req.below_min_speed_pct);
+    // A1 inside 2000–3000 rpm at the bearings, A_vl 25.4 µm, Scc bounded at 6
+    let a1 = rpm
+        .iter()
+        .zip(&bearing)
+        .filter(|(n, _)| **n >= 2000.0 - 1e-9 && **n <= 3000.0 + 1e-9)
+        .map(|(_, a)| *a)
+        .fold(0.0, f64::max);
+    assert!(rel(case.a1_um, a1) < 1e-6, "{} vs {a1}", case.a1_um);
+    assert_eq!(r.avl_um, 25.4);
+    let scc = api::scale_factor(25.4, a1).unwrap();
+    assert!(rel(case.scale_factor, scc) < 1e-6);
+    // clearance at the disk: Scc × the largest orbit (pk-pk) up to trip (= MCS)
+    let big = rpm
+        .iter()
+        .zip(&disk)
+        .filter(|(n, _)| **n <= 3000.0 + 1e-9)
+        .map(|(_, a)| *a)
+        .fold(0.0, f64::max);
+    let cl = &case.clearances[0];
+    assert!(
+        rel(cl.scaled_major_um, scc * big) < 1e-6,
+        "{} vs {}",
+        cl.scaled_major_um,
+        scc * big
+    );
+    assert_eq!(cl.limit_um, 0.75 * 300.0);
+    assert_eq!(cl.pass, scc * big < 225.0);
+
+    // Level I: Q_A from the stage formula, Q_0 = c ω_n, δ(Q_A) from m λ² + cλ + k − iQ = 0
+    let l = r.level1.as_ref().unwrap();
+    let qa = api::stage_cross_coupling(2000.0, 3.0, 0.3, 0.02, 3000.0, 1.2).unwrap();
+    assert!(rel(l.qa_n_m, qa) < 1e-12);
+    assert_eq!(l.placement[0].node, 4);
+    let q0 = c * wn;
+    assert!(
+        rel(l.sweep.q0_n_m.unwrap(), q0) < 1e-6,
+        "{:?} vs {q0}",
+        l.sweep.q0_n_m
+    );
+    assert!(rel(l.criteria.q_ratio.unwrap(), q0 / qa) < 1e-6);
+    let disc = (c64::new(c * c - 4.0 * M * k, 4.0 * M * qa)).sqrt();
+    let lam = [(-c + disc) / (2.0 * M), (-c - disc) / (2.0 * M)]
+        .into_iter()
+        .find(|l| l.im > 0.0)
+        .unwrap();
+    let delta = -2.0 * PI * lam.re / lam.im;
+    assert!(
+        rel(l.criteria.log_dec_at_qa, delta) < 1e-6,
+        "{} vs {delta}",
+        l.criteria.log_dec_at_qa
+    );
+    // CSR: the damper is no support; on rigid bearings the critical is √(ks/m)
+    // (bearings at 1e11 N/m stand for rigid: 3e-7 relative softening, kept in the formula)
+    let rigid = 1.0 / (1.0 / ks + 0.5 / 1e11) / M;
+    let rigid_rpm = rigid.sqrt() * 30.0 / PI;
+    assert!(
+        rel(l.rigid_critical_rpm.unwrap(), rigid_rpm) < 1e-3,
+        "{:?} vs {rigid_rpm}",
+        l.rigid_critical_rpm
+    );
+    assert!(rel(l.csr.unwrap(), 3000.0 / rigid_rpm) < 1e-3);
+    assert!(l.criteria.csr_region.is_none(), "no gas density given");
+    assert!(r.edition.contains("API 617"));
+}
+
+#[test]
+fn api_bad_input() {
+    let text = |extra: &str| {
+        format!(
+            r#"
+[[shaft]]
+length = "1 m"
+od = "50 mm"
+material = "steel"
+elements = 4
+[[bearings]]
+z = "0 m"
+k = "1e8 N/m"
+[[bearings]]
+z = "1 m"
+k = "1e8 N/m"
+{extra}
+"#
+        )
+    };
+    // a clearance location outside the rotor
+    let err = parse(
+        &text("[design]\nmin_speed = \"1000 rpm\"\nmax_continuous_speed = \"2000 rpm\"\n[[design.clearances]]\nz = \"1.5 m\"\nclearance = \"0.3 mm\""),
+        "x.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("design.clearances[0].z") && err.contains("outside"),
+        "{err}"
+    );
+    let err = parse(
+        &text("[design]\nmin_speed = \"3000 rpm\"\nmax_continuous_speed = \"2000 rpm\""),
+        "x.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("below the minimum operating speed"), "{err}");
+    let err = parse(&text("[design]\nmachine = \"pump\""), "x.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("design.machine"), "{err}");
+    // no [design]: the analysis says what is missing
+    let m = parse(&text(""), "x.toml").unwrap();
+    let err = Api617Options::from_model(&m).unwrap_err().to_string();
+    assert!(err.contains("design.min_speed"), "{err}");
+}
