@@ -325,3 +325,44 @@ fn static_bad_input() {
     .to_string();
     assert!(e.contains("load[0]") && e.contains("node 9"), "{e}");
 }
+
+/// ROSS 3.1.0 `Rotor.run_static()` on its `rotor_example` (saved as
+/// testdata/reference/rotor_example.ross.toml), run here on 2026-12-14: ROSS pins the bearing
+/// nodes (deformation there ~1e-18 m), so compare with rigid supports. ROSS uses g = 9.8065 m/s²,
+/// rotorlab 9.80665: its numbers are scaled by the ratio. Tolerance 1e-7: both are exact
+/// beam-element solutions of the same model (observed ~1e-10).
+#[test]
+fn ross_rotor_example_static() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../testdata/reference/rotor_example.ross.toml");
+    let model = rotorlab_lateral::load_model(&path).unwrap();
+    let r = static_analysis(
+        &model,
+        &StaticOptions {
+            supports: Supports::Rigid,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let g = STANDARD_GRAVITY / 9.8065;
+    let ross_bearing = 432.377_430_544_314_4 * g;
+    let ross_defl = [
+        0.0,
+        -3.739_482_62e-4,
+        -6.487_594_79e-4,
+        -7.459_727_47e-4,
+        -6.487_594_79e-4,
+        -3.739_482_62e-4,
+        0.0,
+    ];
+    let ross_moment_max = 202.090_431_98 * g;
+    for b in &r.bearings {
+        assert!(rel(b.fy_n, ross_bearing) < 1e-7, "{} vs {ross_bearing}", b.fy_n);
+    }
+    for (n, want) in r.nodes.iter().zip(ross_defl) {
+        let want = want * g;
+        assert!((n.y_m - want).abs() < 1e-7 * 7.46e-4, "node {}: {} vs {want}", n.node, n.y_m);
+    }
+    // ROSS reports the sagging moment as negative; rotorlab's M = EI y'' is positive there
+    assert!(rel(r.max_moment_n_m, ross_moment_max) < 1e-7, "{}", r.max_moment_n_m);
+}

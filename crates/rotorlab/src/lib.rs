@@ -12,3 +12,4 @@
 pub use rotorlab_core as core;
 pub use rotorlab_lateral as lateral;
 pub use rotorlab_report as report;
+pub use rotorlab_standards as standards;

@@ -90,8 +90,14 @@ fn print_table(r: &StaticResult) {
     );
     for b in &r.bearings {
         println!(
-            "{:>16}  {:>5}  {:>9.4}  {:>12.3}  {:>12.3}  {:>12.3}  {:>9.1}",
-            b.name, b.node, b.z_m, b.fx_n, b.fy_n, b.load_n, b.load_angle_deg
+            "{:>16}  {:>5}  {:>9.4}  {:>12}  {:>12}  {:>12.3}  {:>9.1}",
+            b.name,
+            b.node,
+            b.z_m,
+            output::opt(Some(b.fx_n), 3),
+            output::opt(Some(b.fy_n), 3),
+            b.load_n,
+            b.load_angle_deg
         );
     }
     println!(
@@ -100,11 +106,11 @@ fn print_table(r: &StaticResult) {
     );
     for n in &r.nodes {
         println!(
-            "{:>5}  {:>9}  {:>12.4}  {:>12.4}  {:>12}  {:>12}",
+            "{:>5}  {:>9}  {:>12}  {:>12}  {:>12}  {:>12}",
             n.node,
             output::opt(n.z_m, 4),
-            n.x_m * 1e6,
-            n.y_m * 1e6,
+            output::opt(Some(n.x_m * 1e6), 4),
+            output::opt(Some(n.y_m * 1e6), 4),
             output::opt(n.slope_x_rad.map(|v| v * 1e3), 5),
             output::opt(n.slope_y_rad.map(|v| v * 1e3), 5),
         );

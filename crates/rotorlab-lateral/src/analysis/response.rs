@@ -112,7 +112,8 @@ pub fn phase_lag_deg(d: c64) -> f64 {
     }
     let lag = (-d.arg()).to_degrees();
     let l = lag.rem_euclid(360.0);
-    if l >= 360.0 { 0.0 } else { l }
+    // 360 after rounding, and −0.0, are 0
+    if l >= 360.0 || l == 0.0 { 0.0 } else { l }
 }
 
 /// Options of an unbalance response.
