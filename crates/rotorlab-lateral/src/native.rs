@@ -1174,7 +1174,9 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             &format!("{f}.E"),
             "Young's modulus",
         )?;
-        let density = ctx.positive(
+        // 0 is allowed: a massless shaft (e.g. a Jeffcott rotor), whose massless DOFs the
+        // eigen-solvers condense exactly
+        let density = ctx.nonneg(
             ctx.si(&m.density, Quantity::Density, &format!("{f}.density"))?,
             &format!("{f}.density"),
             "density",

@@ -1,7 +1,6 @@
-//! The API 617 lateral analysis on a Jeffcott rotor whose shaft is nearly massless (2.5e-7 kg
-//! against a 10 kg disk at 1e-3 kg/m³: negligible, yet heavy enough for the eigen-solver; a
-//! massless shaft would be condensed), so that the FE model is one DOF per direction at the
-//! disk: the amplification factor, the applied
+//! The API 617 lateral analysis on a Jeffcott rotor whose shaft is massless (density 0: the
+//! eigen-solver condenses the massless DOFs exactly), so that the FE model is exactly one DOF
+//! per direction at the disk: the amplification factor, the applied
 //! unbalance, the clearance check, `Q_0`, `δ(Q_A)` and the critical speed ratio are compared
 //! with the closed forms of that system.
 
@@ -38,7 +37,7 @@ gyroscopic = false
 name = "light"
 E = "{E} Pa"
 nu = 0.3
-density = "1e-3 kg/m^3"
+density = "0 kg/m^3"
 [[shaft]]
 length = "{L} m"
 od = "20 mm"
@@ -102,13 +101,12 @@ fn jeffcott_api_analysis_matches_closed_forms() {
     );
     // journal loads carry the disk weight; U = 2 × 6350 W/N at the disk (the antinode)
     let w: f64 = r.journals.iter().map(|j| j.w_kg).sum();
-    // (plus the 2.5e-7 kg shaft)
-    assert!(rel(w, M) < 1e-7, "{w}");
+    assert!(rel(w, M) < 1e-12, "{w}");
     assert_eq!(case.unbalances.len(), 1);
     assert_eq!(case.unbalances[0].node, 4);
     let u_g_mm = 2.0 * 6350.0 * w / 3000.0;
     assert!(rel(case.unbalances[0].magnitude_g_mm, u_g_mm) < 1e-12);
-    assert!(rel(u_g_mm, 2.0 * 6350.0 * M / 3000.0) < 1e-7);
+    assert!(rel(u_g_mm, 2.0 * 6350.0 * M / 3000.0) < 1e-12);
     // the 1-DOF unbalance response on the same speed grid: |X| = meΩ²/|k − mΩ² + icΩ|
     let me = u_g_mm * 1e-6;
     let x = |w: f64| me * w * w / c64::new(k - M * w * w, c * w).norm();
@@ -242,4 +240,70 @@ k = "1e8 N/m"
     let m = parse(&text(""), "x.toml").unwrap();
     let err = Api617Options::from_model(&m).unwrap_err().to_string();
     assert!(err.contains("design.min_speed"), "{err}");
+}
+
+/// A massless shaft with more DOFs than the dense limit: `auto` falls back to the dense
+/// solver (which condenses the massless DOFs) and finds √(k/m) to 1e-9; an explicit
+/// shift-invert request is refused with the reason instead of returning spurious roots.
+#[test]
+fn massless_shaft_solvers() {
+    use rotorlab_lateral::analysis::modal::{ModalOptions, modal};
+    use rotorlab_lateral::analysis::solve::Method;
+    let text = format!(
+        r#"
+[elements]
+beam = "euler-bernoulli"
+rotary_inertia = false
+gyroscopic = false
+[[materials]]
+name = "light"
+E = "{E} Pa"
+nu = 0.3
+density = "0 kg/m^3"
+[[shaft]]
+length = "{L} m"
+od = "20 mm"
+material = "light"
+elements = 20
+[[disks]]
+z = "0.4 m"
+mass = "{M} kg"
+[[bearings]]
+z = "0 m"
+k = "{KB} N/m"
+[[bearings]]
+z = "{L} m"
+k = "{KB} N/m"
+"#
+    );
+    let m = parse(&text, "m.toml").unwrap();
+    assert!(m.ndof() > rotorlab_lateral::analysis::solve::DENSE_MAX_DOF);
+    let (_, k) = stiffness();
+    let r = modal(
+        &m,
+        100.0,
+        &ModalOptions {
+            n_modes: 2,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let f = (k / M).sqrt() / (2.0 * PI);
+    assert!(
+        rel(r.modes[0].damped_frequency_hz, f) < 1e-9,
+        "{} vs {f}",
+        r.modes[0].damped_frequency_hz
+    );
+    let e = modal(
+        &m,
+        100.0,
+        &ModalOptions {
+            n_modes: 2,
+            method: Method::ShiftInvert,
+            ..Default::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("without mass") && e.contains("dense"), "{e}");
 }

@@ -75,8 +75,8 @@ fn rel(a: c64, b: c64) -> f64 {
 /// banded solve; the FE model is exact for this case), below, at and above resonance.
 #[test]
 fn jeffcott_receptance_closed_form() {
-    // 1e-12 kg/m³: a massless shaft (densities must be > 0)
-    let m = model(1e-12, false);
+    // a massless shaft
+    let m = model(0.0, false);
     let wn = (k_series(KB) / M).sqrt();
     let freqs: Vec<f64> = [0.1, 0.5, 0.9, 1.0, 1.1, 2.0, 5.0]
         .iter()

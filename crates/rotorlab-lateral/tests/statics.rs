@@ -357,12 +357,25 @@ fn ross_rotor_example_static() {
     ];
     let ross_moment_max = 202.090_431_98 * g;
     for b in &r.bearings {
-        assert!(rel(b.fy_n, ross_bearing) < 1e-7, "{} vs {ross_bearing}", b.fy_n);
+        assert!(
+            rel(b.fy_n, ross_bearing) < 1e-7,
+            "{} vs {ross_bearing}",
+            b.fy_n
+        );
     }
     for (n, want) in r.nodes.iter().zip(ross_defl) {
         let want = want * g;
-        assert!((n.y_m - want).abs() < 1e-7 * 7.46e-4, "node {}: {} vs {want}", n.node, n.y_m);
+        assert!(
+            (n.y_m - want).abs() < 1e-7 * 7.46e-4,
+            "node {}: {} vs {want}",
+            n.node,
+            n.y_m
+        );
     }
     // ROSS reports the sagging moment as negative; rotorlab's M = EI y'' is positive there
-    assert!(rel(r.max_moment_n_m, ross_moment_max) < 1e-7, "{}", r.max_moment_n_m);
+    assert!(
+        rel(r.max_moment_n_m, ross_moment_max) < 1e-7,
+        "{}",
+        r.max_moment_n_m
+    );
 }

@@ -42,12 +42,14 @@ pub struct RootSet {
 #[derive(Debug, Clone)]
 pub struct Driver {
     method: Method,
+    requested: Method,
     solver: Option<Solver>,
 }
 
 impl Driver {
     /// Prepare a driver for an assembly.
     pub fn new(asm: &Assembly, method: Method) -> Result<Self, LateralError> {
+        let requested = method;
         let method = match method {
             Method::Auto if asm.ndof <= DENSE_MAX_DOF => Method::Dense,
             Method::Auto => Method::ShiftInvert,
@@ -61,7 +63,11 @@ impl Driver {
         } else {
             None
         };
-        Ok(Driver { method, solver })
+        Ok(Driver {
+            method,
+            requested,
+            solver,
+        })
     }
 
     /// The method in use.
@@ -117,6 +123,29 @@ impl Driver {
                 })
             }
             Some(s) => {
+                // DOFs without mass and damping (a massless shaft): the shift-invert solver
+                // needs a regular mass matrix; the dense solver condenses them exactly
+                let p = &asm.pattern;
+                let massless = (0..asm.ndof)
+                    .filter(|&i| {
+                        p.slot(i, i).is_none_or(|k| m[k] == 0.0)
+                            && p.slot(i, i).is_none_or(|k| d[k] == 0.0)
+                    })
+                    .count();
+                if massless > 0 {
+                    if self.requested == Method::Auto {
+                        self.solver = None;
+                        self.method = Method::Dense;
+                        return self.solve_matrices(asm, m, d, k, n_roots, start);
+                    }
+                    return Err(LateralError::analysis(
+                        "eigen-solution",
+                        rotorlab_core::CoreError::Singular {
+                            what: format!("mass matrix ({massless} DOFs without mass or damping)"),
+                            hint: "the shift-invert solver needs mass at every DOF (e.g. a massless shaft); use --method dense, which condenses massless DOFs exactly".into(),
+                        },
+                    ));
+                }
                 let n_roots = n_roots.min(asm.ndof);
                 let part = s
                     .lowest(m, d, k, n_roots, start)
