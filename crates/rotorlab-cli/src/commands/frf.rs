@@ -86,19 +86,23 @@ fn force(text: &str) -> Result<HarmonicForce, Failure> {
     })
 }
 
+/// Phase in degrees in (−180, 180].
+fn phase_deg(v: [f64; 2]) -> f64 {
+    // an imaginary part at rounding level (an undamped model) is 0: real values are at 0 or 180
+    let im = if v[1].abs() <= 1e-12 * v[0].abs() {
+        0.0
+    } else {
+        v[1]
+    };
+    let a = im.atan2(v[0]).to_degrees();
+    if a == 0.0 { 0.0 } else { a }
+}
+
 fn csv_cols(name: &str, unit: &str, h: &[[f64; 2]]) -> (String, Vec<String>) {
     let head = format!(",{name}_re_{unit},{name}_im_{unit},{name}_mag_{unit},{name}_phase_deg");
     let rows = h
         .iter()
-        .map(|v| {
-            format!(
-                ",{},{},{},{}",
-                v[0],
-                v[1],
-                v[0].hypot(v[1]),
-                v[1].atan2(v[0]).to_degrees()
-            )
-        })
+        .map(|v| format!(",{},{},{},{}", v[0], v[1], v[0].hypot(v[1]), phase_deg(*v)))
         .collect();
     (head, rows)
 }
@@ -138,11 +142,7 @@ fn print_rows(f_hz: &[f64], names: &[(String, String)], vals: &[&[[f64; 2]]]) {
             let h = v[k];
             print!(
                 "  {:>30}",
-                format!(
-                    "{:.5e} / {:.1}",
-                    h[0].hypot(h[1]),
-                    h[1].atan2(h[0]).to_degrees()
-                )
+                format!("{:.5e} / {:.1}", h[0].hypot(h[1]), phase_deg(h))
             );
         }
         println!();

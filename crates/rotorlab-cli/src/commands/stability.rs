@@ -90,11 +90,18 @@ fn print_table(r: &StabilityResult) {
             opt(m.min_log_dec_speed_rpm, 1)
         );
     }
+    let min = r
+        .modes
+        .iter()
+        .filter_map(|m| m.min_log_dec)
+        .fold(f64::INFINITY, f64::min);
     if r.thresholds.is_empty() {
         println!(
             "no tracked mode crosses log dec = 0 in the speed range ({})",
             if r.stable {
                 "stable"
+            } else if min > -1e-6 {
+                "undamped: log dec 0 to rounding, neutrally stable"
             } else {
                 "unstable over the whole range"
             }
@@ -128,7 +135,9 @@ fn print_table(r: &StabilityResult) {
             t.speed_rpm,
             t.frequency_hz
         ),
-        None if r.stable => println!("stable over the speed range"),
+        None if r.stable && !r.thresholds.is_empty() => {
+            println!("stable at the end of the speed range")
+        }
         None => {}
     }
 }
@@ -149,7 +158,14 @@ fn print_sweep(s: &CrossCouplingSweep) {
     }
     match s.q0_n_m {
         Some(q0) => println!("Q_0 = {q0:.5e} N/m (log dec = 0)"),
-        None => println!("Q_0 not in the swept range"),
+        None if s.log_dec.first().is_some_and(|d| *d <= 1e-9) => println!(
+            "the mode is not damped at the start of the sweep (log dec {:.3e}): Q_0 is at or below it",
+            s.log_dec[0]
+        ),
+        None => println!(
+            "Q_0 is beyond the swept range (stable up to {:.4e} N/m)",
+            s.q_n_m.last().copied().unwrap_or(0.0)
+        ),
     }
 }
 

@@ -72,7 +72,7 @@ fn gravity(a: &Args) -> Result<[f64; 2], Failure> {
     Ok([clean(g * c), clean(g * s)])
 }
 
-fn print_table(r: &StaticResult) {
+pub fn print_table(r: &StaticResult) {
     println!(
         "Static analysis of {} ({} supports, bearing coefficients at {:.0} rpm)",
         r.model,

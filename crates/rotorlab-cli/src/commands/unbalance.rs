@@ -192,7 +192,7 @@ fn unbalance_options(a: &Args, model: &RotorModel) -> Result<UnbalanceOptions, F
     Ok(opts)
 }
 
-fn print_table(r: &UnbalanceResult, opts: &UnbalanceOptions) {
+pub fn print_table(r: &UnbalanceResult, opts: &UnbalanceOptions) {
     let conv = opts.amplitude.as_str();
     println!(
         "Unbalance response of {}: {} speeds from {:.1} to {:.1} rpm",
