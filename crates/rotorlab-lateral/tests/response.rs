@@ -220,3 +220,80 @@ fn anisotropic_jeffcott_orbits() {
         }
     }
 }
+
+/// Moment (couple) unbalance on a disk at the middle of a massless, simply supported shaft:
+/// by symmetry the tilt decouples from the translation, and the forward synchronous tilt is
+/// the 1-DOF closed form `dx/dz = U_m Ω² e^{iθ} / (k_θ − (I_t − I_p) Ω²)` with the tilt
+/// stiffness `1/k_θ = L/(12EI) + 2/(L² k_b)` (a midspan couple on the beam plus the couple's
+/// reactions on the two bearings); `dy/dz` lags it by 90° (the moment rotates forward), and
+/// the disk centre does not move. The gyroscopic term enters as `I_t − I_p`: a sign error in
+/// the gyroscopic matrix or in the moment's direction of rotation would give `I_t + I_p`.
+/// A skewed disk gives `U_m = (I_t − I_p) τ`. Undamped, away from the critical. Tolerance
+/// 1e-8 (exact model, rounding).
+#[test]
+fn moment_unbalance_tilt_closed_form() {
+    use rotorlab_lateral::analysis::response::MomentUnbalance;
+    let (e, l, kb, it, ip) = (211e9, 0.8, 1e9, 0.05, 0.02);
+    let text = format!(
+        r#"
+[elements]
+beam = "euler-bernoulli"
+rotary_inertia = false
+[[materials]]
+name = "light"
+E = "{e} Pa"
+nu = 0.3
+density = "0 kg/m^3"
+[[shaft]]
+length = "{l} m"
+od = "20 mm"
+material = "light"
+elements = 8
+[[disks]]
+z = "0.4 m"
+mass = "10 kg"
+ip = "{ip} kg*m^2"
+it = "{it} kg*m^2"
+[[bearings]]
+z = "0 m"
+k = "{kb} N/m"
+[[bearings]]
+z = "{l} m"
+k = "{kb} N/m"
+"#
+    );
+    let m = parse(&text, "tilt.toml").unwrap();
+    let i = PI * 0.02f64.powi(4) / 64.0;
+    let k_theta = 1.0 / (l / (12.0 * e * i) + 2.0 / (l * l * kb));
+    let tau = 0.2f64.to_radians();
+    let angle = 0.7;
+    let u = MomentUnbalance::skewed_disk(4, ip, it, tau, angle);
+    assert!(rel(u.magnitude, (it - ip) * tau) < 1e-15);
+    // undamped: speeds below and above the forward tilt critical √(k_θ/(I_t − I_p))
+    let wc = (k_theta / (it - ip)).sqrt();
+    let speeds: Vec<f64> = [0.3, 0.7, 1.4, 3.0].iter().map(|f| f * wc).collect();
+    let r = unbalance_response(
+        &m,
+        &speeds,
+        &UnbalanceOptions {
+            moments: vec![u],
+            nodes: Some(vec![4]),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let n = &r.nodes[0];
+    let (sx, sy) = (n.slope_x.as_ref().unwrap(), n.slope_y.as_ref().unwrap());
+    for (k, &w) in speeds.iter().enumerate() {
+        let want = c64::from_polar(u.magnitude * w * w, angle) / (k_theta - (it - ip) * w * w);
+        let got = c64::new(sx[k][0], sx[k][1]);
+        assert!(
+            (got - want).norm() < 1e-8 * want.norm(),
+            "{w}: {got} vs {want}"
+        );
+        let gy = c64::new(sy[k][0], sy[k][1]);
+        assert!((gy - want * c64::new(0.0, -1.0)).norm() < 1e-8 * want.norm());
+        let x = c64::new(n.x[k][0], n.x[k][1]);
+        assert!(x.norm() < 1e-9 * want.norm() * l);
+    }
+}

@@ -152,6 +152,10 @@ pub struct NodeResponse {
     pub inclination_deg: Vec<f64>,
     /// precession per speed (`null` for a straight-line or zero orbit)
     pub whirl: Vec<Option<Whirl>>,
+    /// complex 0-peak slope dx/dz (= β) per speed, `[re, im]`, rad (`null` at support nodes)
+    pub slope_x: Option<Vec<[f64; 2]>>,
+    /// complex 0-peak slope dy/dz (= −α) per speed, `[re, im]`, rad (`null` at support nodes)
+    pub slope_y: Option<Vec<[f64; 2]>>,
 }
 
 /// The largest reading of a probe over the sweep.
@@ -431,7 +435,8 @@ pub fn unbalance_response(
     };
     let chunk = speeds.len().div_ceil(threads);
     // per speed: (x, y) of the reported nodes, and warnings
-    type Row = (Vec<(c64, c64)>, Vec<Warning>);
+    // per speed: (x, y, dx/dz, dy/dz) of the reported nodes, and warnings
+    type Row = (Vec<[c64; 4]>, Vec<Warning>);
     let run = |part: &[f64]| -> Result<Vec<Row>, LateralError> {
         let mut lu = solver.clone();
         let mut out = Vec::with_capacity(part.len());
@@ -442,7 +447,11 @@ pub fn unbalance_response(
                 .iter()
                 .map(|&nd| {
                     let d = model.dof(nd);
-                    (x[d], x[d + 1])
+                    if model.is_shaft_node(nd) {
+                        [x[d], x[d + 1], x[d + 3], -x[d + 2]]
+                    } else {
+                        [x[d], x[d + 1], c64::new(0.0, 0.0), c64::new(0.0, 0.0)]
+                    }
                 })
                 .collect();
             out.push((row, warnings));
@@ -481,9 +490,18 @@ pub fn unbalance_response(
                 minor_m: Vec::with_capacity(speeds.len()),
                 inclination_deg: Vec::with_capacity(speeds.len()),
                 whirl: Vec::with_capacity(speeds.len()),
+                slope_x: None,
+                slope_y: None,
             };
+            let shaft = model.is_shaft_node(nd);
+            let mut sx = Vec::new();
+            let mut sy = Vec::new();
             for (row, _) in &rows {
-                let (x, y) = row[j];
+                let [x, y, tx, ty] = row[j];
+                if shaft {
+                    sx.push([tx.re, tx.im]);
+                    sy.push([ty.re, ty.im]);
+                }
                 let o = Orbit::new(x, y);
                 r.x.push([x.re, x.im]);
                 r.y.push([y.re, y.im]);
@@ -491,6 +509,10 @@ pub fn unbalance_response(
                 r.minor_m.push(o.minor);
                 r.inclination_deg.push(o.inclination.to_degrees());
                 r.whirl.push(o.whirl());
+            }
+            if shaft {
+                r.slope_x = Some(sx);
+                r.slope_y = Some(sy);
             }
             r
         })
@@ -507,7 +529,7 @@ pub fn unbalance_response(
             let mut amp = Vec::with_capacity(speeds.len());
             let mut lag = Vec::with_capacity(speeds.len());
             for (row, _) in &rows {
-                let (x, y) = row[j];
+                let [x, y, _, _] = row[j];
                 let d = x * c + y * s;
                 amp.push(d.norm() * opts.amplitude.factor());
                 lag.push(phase_lag_deg(d));
