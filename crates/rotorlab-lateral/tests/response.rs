@@ -297,3 +297,78 @@ k = "{kb} N/m"
         assert!(x.norm() < 1e-9 * want.norm() * l);
     }
 }
+
+/// ROSS 3.1.0 `run_unbalance_response` on its feature example (layers, PCHIP speed tables, a
+/// seal, a pedestal) and its tapered example (taper, cross-coupled bearings, rotor Rayleigh
+/// damping), imported from the ROSS files: the complex x and y response at every shaft node,
+/// two unbalances, 12 speeds (testdata/ross/unbalance_response.json, tools/ross/
+/// unbalance_response.py). Tolerance 1e-6 relative to the largest response of the case at
+/// that speed: the same formulation through the importer (observed below 1e-10).
+#[test]
+fn ross_examples_unbalance_response() {
+    let r = json("testdata/ross/unbalance_response.json");
+    for case in r["cases"].as_array().unwrap() {
+        let model = load_model(&repo(case["model_file"].as_str().unwrap())).unwrap();
+        let speeds: Vec<f64> = case["speeds_rad_s"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let f = |k: &str| -> Vec<f64> {
+            case[k]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        };
+        let nodes: Vec<usize> = case["unbalance_nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap() as usize)
+            .collect();
+        let (mags, phases) = (f("unbalance_magnitude_kg_m"), f("unbalance_phase_rad"));
+        let opts = UnbalanceOptions {
+            unbalances: nodes
+                .iter()
+                .zip(mags.iter().zip(&phases))
+                .map(|(&node, (&magnitude, &angle))| Unbalance {
+                    node,
+                    magnitude,
+                    angle,
+                })
+                .collect(),
+            nodes: Some((0..model.n_shaft_nodes()).collect()),
+            ..Default::default()
+        };
+        let ours = unbalance_response(&model, &speeds, &opts).unwrap();
+        let resp = &case["response"];
+        for k in 0..speeds.len() {
+            let scale = ours
+                .nodes
+                .iter()
+                .map(|n| {
+                    c64::new(n.x[k][0], n.x[k][1])
+                        .norm()
+                        .max(c64::new(n.y[k][0], n.y[k][1]).norm())
+                })
+                .fold(0.0, f64::max);
+            for n in &ours.nodes {
+                for (dir, got) in [("x", &n.x), ("y", &n.y)] {
+                    let w = &resp[n.node.to_string()][dir][k];
+                    let want = c64::new(w[0].as_f64().unwrap(), w[1].as_f64().unwrap());
+                    let g = c64::new(got[k][0], got[k][1]);
+                    assert!(
+                        (g - want).norm() <= 1e-6 * scale,
+                        "{} node {} {dir} at {} rad/s: {g} vs ROSS {want}",
+                        case["model_file"],
+                        n.node,
+                        speeds[k]
+                    );
+                }
+            }
+        }
+    }
+}
