@@ -86,6 +86,20 @@ fn api617_example_report() {
         let s = std::fs::read_to_string(dir.join(f)).unwrap();
         assert!(s.contains("<svg"), "{f}");
     }
+    // --report: Markdown with the tables and the plots, and the JSON
+    let rep = std::env::temp_dir().join(format!("rotorlab-api617-rep-{}", std::process::id()));
+    let (code, _, err) = run(&["api617", &model, "-q", "--report", rep.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let md = std::fs::read_to_string(rep.join("api617_report.md")).unwrap();
+    for s in [
+        "API 617 8th edition",
+        "## Level I stability screen",
+        "](api617_case1.svg)",
+        "## Verdict",
+    ] {
+        assert!(md.contains(s), "missing {s} in the report");
+    }
+    assert!(rep.join("api617.json").exists() && rep.join("api617_csr.svg").exists());
     // the text report names the edition, the criteria and the verdict
     let (code, out, _) = run(&["api617", &model, "-q"]);
     assert_eq!(code, 0);

@@ -154,3 +154,213 @@ pub fn csr_chart(r: &Api617Result, l: &LevelOne) -> Chart {
     }
     chart
 }
+
+fn opt(v: Option<f64>, prec: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:.prec$}"),
+        _ => "–".into(),
+    }
+}
+
+fn verdict(b: bool) -> &'static str {
+    if b { "pass" } else { "**FAIL**" }
+}
+
+/// The lateral analysis report as Markdown: inputs, journal loads, each unbalance case with
+/// its margins, limits and clearance checks, the Level I screen, the complete model's log
+/// decrement and the verdict, with the plots (`(caption, file name)` pairs, relative to the
+/// report) embedded.
+pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(s, "# API 617 lateral analysis: {}\n", r.model);
+    let _ = writeln!(s, "Criteria: {}.\n", r.edition);
+    let _ = writeln!(
+        s,
+        "Method and choices: rotorlab `docs/api617.md`. Amplitudes are orbit major axes, µm \
+         peak-to-peak; speeds in rpm.\n"
+    );
+    let _ = writeln!(s, "## Operating conditions\n");
+    let _ = writeln!(s, "| item | value |\n|---|---|");
+    let _ = writeln!(
+        s,
+        "| machine | {} |",
+        match r.machine {
+            rotorlab_lateral::model::Machine::Compressor => "centrifugal compressor (B = 3)",
+            rotorlab_lateral::model::Machine::Turbine => "turbine (B = 1.5)",
+        }
+    );
+    let _ = writeln!(
+        s,
+        "| minimum operating speed | {:.0} rpm |",
+        r.min_speed_rpm
+    );
+    let _ = writeln!(
+        s,
+        "| maximum continuous speed (MCS) | {:.0} rpm |",
+        r.mcs_rpm
+    );
+    let _ = writeln!(s, "| trip speed | {:.0} rpm |", r.trip_rpm);
+    let _ = writeln!(
+        s,
+        "| vibration limit A_vl = min(25.4, 25.4·√(12000/MCS)) | {:.2} µm pk-pk |\n",
+        r.avl_um
+    );
+    let _ = writeln!(s, "## Journal static loads\n");
+    let _ = writeln!(
+        s,
+        "| bearing | node | load (N) | W (kg) |\n|---|---|---|---|"
+    );
+    for j in &r.journals {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.1} | {:.2} |",
+            j.bearing, j.node, j.load_n, j.w_kg
+        );
+    }
+    let _ = writeln!(s, "\n## Unbalance response\n");
+    if r.cases.is_empty() {
+        let _ = writeln!(s, "No forward critical speed below 125 % of trip speed.\n");
+    } else {
+        let _ = writeln!(
+            s,
+            "| case | critical (rpm) | shape | peak (rpm) | peak (µm) | AF | SM required (%) | SM actual (%) | margin | A1 (µm) | A1 ≤ A_vl | S_cc |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+        for c in &r.cases {
+            let _ = writeln!(
+                s,
+                "| {} | {:.0} | {} | {} | {} | {} | {} | {} | {} | {:.3} | {} | {:.2} |",
+                c.case,
+                c.critical_speed_rpm,
+                c.shape,
+                opt(c.peak_speed_rpm, 0),
+                opt(c.peak_um, 3),
+                opt(c.amplification_factor, 2),
+                opt(c.required_margin_pct, 2),
+                opt(c.actual_margin_pct, 2),
+                verdict(c.margin_pass),
+                c.a1_um,
+                verdict(c.vibration_pass),
+                c.scale_factor
+            );
+        }
+        for c in &r.cases {
+            let _ = writeln!(s, "\n### Case {}\n", c.case);
+            let _ = writeln!(
+                s,
+                "| unbalance node | z (m) | W (kg) | basis | U applied (g·mm) | angle (deg) |\n|---|---|---|---|---|---|"
+            );
+            for u in &c.unbalances {
+                let _ = writeln!(
+                    s,
+                    "| {} | {:.3} | {:.2} | {} | {:.1} | {:.0} |",
+                    u.node, u.z_m, u.w_kg, u.w_basis, u.magnitude_g_mm, u.angle_deg
+                );
+            }
+            if !c.clearances.is_empty() {
+                let _ = writeln!(
+                    s,
+                    "\n| clearance | z (m) | diametral (µm) | 75 % (µm) | S_cc × major (µm) | at (rpm) | check |\n|---|---|---|---|---|---|---|"
+                );
+                for x in &c.clearances {
+                    let _ = writeln!(
+                        s,
+                        "| {} | {:.3} | {:.0} | {:.1} | {:.2} | {:.0} | {} |",
+                        x.name,
+                        x.z_m,
+                        x.clearance_um,
+                        x.limit_um,
+                        x.scaled_major_um,
+                        x.at_rpm,
+                        verdict(x.pass)
+                    );
+                }
+            }
+        }
+    }
+    if let Some(l) = &r.level1 {
+        let _ = writeln!(s, "\n## Level I stability screen\n");
+        let _ = writeln!(
+            s,
+            "Seals, cross-coupling and internal damping removed; at MCS; Q applied {}.\n",
+            l.placement_rule
+        );
+        let _ = writeln!(s, "| stage | node | q (N/m) |\n|---|---|---|");
+        for st in &l.stages {
+            let _ = writeln!(s, "| {} | {} | {:.1} |", st.name, st.node, st.q_n_m);
+        }
+        let _ = writeln!(s, "\n| item | value | criterion |\n|---|---|---|");
+        let _ = writeln!(s, "| Q_A | {:.1} N/m | |", l.qa_n_m);
+        let _ = writeln!(s, "| Q_0 | {} N/m | |", opt(l.sweep.q0_n_m, 1));
+        let _ = writeln!(
+            s,
+            "| Q_0 / Q_A | {} | ≥ 2: {} |",
+            opt(l.criteria.q_ratio, 3),
+            verdict(l.criteria.q_ratio_pass)
+        );
+        let _ = writeln!(
+            s,
+            "| log dec at Q_A | {:.4} | ≥ 0.1: {} |",
+            l.criteria.log_dec_at_qa,
+            verdict(l.criteria.log_dec_pass)
+        );
+        let _ = writeln!(
+            s,
+            "| first critical on rigid supports | {} rpm | |",
+            opt(l.rigid_critical_rpm, 0)
+        );
+        let _ = writeln!(
+            s,
+            "| CSR | {} | region {} (gas density {} kg/m³) |",
+            opt(l.csr, 3),
+            match l.criteria.csr_region {
+                Some(rotorlab_standards::api617::CsrRegion::A) => "A",
+                Some(rotorlab_standards::api617::CsrRegion::B) => "B",
+                None => "not assessed",
+            },
+            opt(l.gas_density_kg_m3, 2)
+        );
+        let _ = writeln!(
+            s,
+            "| Level II analysis required | {} | |",
+            if l.criteria.level2_required {
+                "**yes**"
+            } else {
+                "no"
+            }
+        );
+    }
+    if let Some(c) = &r.complete_model {
+        let _ = writeln!(
+            s,
+            "\n## Complete model at MCS\n\nFirst forward mode (mode {}) at {:.3} Hz: log dec {} (≥ 0.1: {}), with the model's own seals and cross-coupling.",
+            c.mode,
+            c.frequency_hz,
+            opt(c.log_dec, 4),
+            verdict(c.pass)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n## Verdict\n\n{}",
+        if r.pass {
+            "PASS: every separation margin, vibration limit and clearance is met and no Level II analysis is required."
+        } else {
+            "**FAIL**: see the items marked FAIL above (or Level II required)."
+        }
+    );
+    if !r.warnings.is_empty() {
+        let _ = writeln!(s, "\n## Warnings\n");
+        for w in &r.warnings {
+            let _ = writeln!(s, "- `{}`: {}", w.code, w.message);
+        }
+    }
+    if !plots.is_empty() {
+        let _ = writeln!(s, "\n## Plots\n");
+        for (cap, file) in plots {
+            let _ = writeln!(s, "![{cap}]({file})\n");
+        }
+    }
+    s
+}

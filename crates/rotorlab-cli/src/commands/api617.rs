@@ -51,6 +51,10 @@ pub struct Args {
     /// Write PNG instead of SVG plots
     #[arg(long)]
     pub png: bool,
+    /// Write the report into this directory: api617_report.md (tables and plots), the plots
+    /// and api617.json
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
     /// Eigen-solver
     #[arg(long, value_enum, default_value = "auto")]
     pub method: super::modal::MethodArg,
@@ -253,28 +257,58 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     } else {
         print_report(&r);
     }
-    if let Some(dir) = &a.plots {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        let ext = if a.png { "png" } else { "svg" };
-        let mut written = Vec::new();
-        for c in &r.cases {
-            let p = dir.join(format!("api617_case{}.{ext}", c.case));
-            output::write_chart(&p, &rotorlab_report::api617::case_chart(&r, c))?;
-            written.push(p);
-        }
-        if let Some(l) = &r.level1 {
-            let p = dir.join(format!("api617_level1.{ext}"));
-            output::write_chart(&p, &rotorlab_report::api617::level1_chart(&r, l))?;
-            written.push(p);
-            let p = dir.join(format!("api617_csr.{ext}"));
-            output::write_chart(&p, &rotorlab_report::api617::csr_chart(&r, l))?;
-            written.push(p);
+    for dir in [&a.plots, &a.report].into_iter().flatten() {
+        let written = write_plots(dir, &r, if a.png { "png" } else { "svg" })?;
+        if a.report.as_ref() == Some(dir) {
+            let names: Vec<(String, String)> = written
+                .iter()
+                .map(|(cap, p)| {
+                    let f = p
+                        .file_name()
+                        .map(|f| f.to_string_lossy().into_owned())
+                        .unwrap_or_default();
+                    (cap.clone(), f)
+                })
+                .collect();
+            let md = dir.join("api617_report.md");
+            std::fs::write(&md, rotorlab_report::api617::markdown(&r, &names))
+                .with_context(|| format!("writing {}", md.display()))?;
+            let js = dir.join("api617.json");
+            std::fs::write(&js, output::json_string("api617", &r)?)
+                .with_context(|| format!("writing {}", js.display()))?;
+            if !a.json {
+                println!("report written to {} (with {})", md.display(), js.display());
+            }
         }
         if !a.json {
-            for p in written {
+            for (_, p) in written {
                 println!("plot written to {}", p.display());
             }
         }
     }
     Ok(())
+}
+
+/// Write the report plots into `dir`; returns (caption, path) of each.
+fn write_plots(
+    dir: &std::path::Path,
+    r: &Api617Result,
+    ext: &str,
+) -> Result<Vec<(String, PathBuf)>, Failure> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut written = Vec::new();
+    for c in &r.cases {
+        let p = dir.join(format!("api617_case{}.{ext}", c.case));
+        output::write_chart(&p, &rotorlab_report::api617::case_chart(r, c))?;
+        written.push((format!("Unbalance response, case {}", c.case), p));
+    }
+    if let Some(l) = &r.level1 {
+        let p = dir.join(format!("api617_level1.{ext}"));
+        output::write_chart(&p, &rotorlab_report::api617::level1_chart(r, l))?;
+        written.push(("Level I: log decrement against applied Q".to_string(), p));
+        let p = dir.join(format!("api617_csr.{ext}"));
+        output::write_chart(&p, &rotorlab_report::api617::csr_chart(r, l))?;
+        written.push(("Level I: critical speed ratio".to_string(), p));
+    }
+    Ok(written)
 }
