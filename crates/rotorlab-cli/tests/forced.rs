@@ -412,3 +412,40 @@ fn frf_contract_and_reciprocity() {
     assert_eq!(code, 2);
     assert!(err.contains("direction 'z'"), "{err}");
 }
+
+/// `stability` on the internal-damping example: one onset, forward, at the forward mode's
+/// natural frequency (the onset speed Ω = ω_n (1 + c_e/c_i) is within 1 % of ω_n for this
+/// lightly damped rotor); `--shape` plots the mode at the onset.
+#[test]
+fn stability_internal_damping_onset() {
+    let model = repo("examples/internal_damping_rotor.toml");
+    let shape = tmp("onset.svg");
+    let v = json(&[
+        "stability",
+        &model,
+        "--speeds",
+        "0rpm..8000rpm:33",
+        "--modes",
+        "4",
+        "--shape",
+        shape.to_str().unwrap(),
+        "--json",
+    ]);
+    let t = &v["onset"];
+    assert_eq!(t["kind"], "onset");
+    assert_eq!(t["whirl"], "forward");
+    assert_eq!(t["converged"], true);
+    let (speed_hz, f) = (
+        t["speed_rpm"].as_f64().unwrap() / 60.0,
+        t["frequency_hz"].as_f64().unwrap(),
+    );
+    assert!((speed_hz - f).abs() < 0.01 * f, "{speed_hz} Hz vs {f} Hz");
+    assert!(t["shape"].as_array().unwrap().len() >= 11);
+    assert_eq!(v["stable"], false);
+    assert!(v["destabilizing"][0].as_str().unwrap().contains("internal"));
+    assert!(
+        std::fs::read_to_string(&shape)
+            .unwrap()
+            .contains("Onset of instability")
+    );
+}

@@ -209,12 +209,6 @@ fn component_series(model: &RotorModel) -> Vec<Series> {
 /// One mode-shape panel: the x and y translations (real part, after normalisation) and the
 /// orbit semi-major axis envelope along the shaft; node markers coloured by the node's whirl.
 pub fn mode_shape_chart(model: &RotorModel, mode: &Mode) -> Chart {
-    let shaft: Vec<_> = mode.shape.iter().filter(|n| n.z_m.is_some()).collect();
-    let z = |n: &&rotorlab_lateral::analysis::modal::NodeShape| n.z_m.unwrap_or(0.0);
-    let x: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), n.x[0])).collect();
-    let y: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), n.y[0])).collect();
-    let env: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), n.orbit.major)).collect();
-    let envn: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), -n.orbit.major)).collect();
     let whirl = mode.whirl.map(|w| w.as_str()).unwrap_or("whirl undefined");
     let ld = mode
         .log_dec
@@ -224,6 +218,42 @@ pub fn mode_shape_chart(model: &RotorModel, mode: &Mode) -> Chart {
         "Mode {}: {:.2} Hz ({:.0} cpm), {ld}, {whirl}",
         mode.mode, mode.damped_frequency_hz, mode.damped_frequency_cpm
     );
+    shape_chart(model, title, &mode.shape)
+}
+
+/// The mode shape at an instability threshold (onset or recovery), titled with its mode,
+/// speed, frequency and whirl.
+pub fn threshold_shape_chart(
+    model: &RotorModel,
+    t: &rotorlab_lateral::analysis::campbell::Threshold,
+) -> Chart {
+    let kind = match t.kind {
+        rotorlab_lateral::analysis::campbell::ThresholdKind::Onset => "Onset of instability",
+        rotorlab_lateral::analysis::campbell::ThresholdKind::Recovery => "Stable again",
+    };
+    let title = format!(
+        "{kind}: mode {} at {:.0} rpm, {:.2} Hz, {}",
+        t.mode,
+        t.speed_rpm,
+        t.frequency_hz,
+        t.whirl.map(|w| w.as_str()).unwrap_or("whirl undefined")
+    );
+    shape_chart(model, title, &t.shape)
+}
+
+/// A shape along the rotor: x and y (real parts), the orbit envelope, node whirl markers and
+/// the components.
+fn shape_chart(
+    model: &RotorModel,
+    title: String,
+    shape: &[rotorlab_lateral::analysis::modal::NodeShape],
+) -> Chart {
+    let shaft: Vec<_> = shape.iter().filter(|n| n.z_m.is_some()).collect();
+    let z = |n: &&rotorlab_lateral::analysis::modal::NodeShape| n.z_m.unwrap_or(0.0);
+    let x: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), n.x[0])).collect();
+    let y: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), n.y[0])).collect();
+    let env: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), n.orbit.major)).collect();
+    let envn: Vec<(f64, f64)> = shaft.iter().map(|n| (z(n), -n.orbit.major)).collect();
     let zmax = model.nodes_z.last().copied().unwrap_or(1.0);
     let zmin = model.nodes_z.first().copied().unwrap_or(0.0);
     let mut chart = Chart::new(

@@ -31,6 +31,9 @@ pub struct Args {
     /// Write the log decrement against speed to this SVG/PNG file
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// Write the mode shape at the onset of instability (the lowest) to this SVG/PNG file
+    #[arg(long, value_name = "FILE")]
+    pub shape: Option<PathBuf>,
     /// Also sweep an applied cross-coupled stiffness Q (total, e.g. 0..20MN/m:41) at --q-speed
     /// and find Q_0, where the first forward mode's log decrement is zero
     #[arg(long, value_name = "RANGE")]
@@ -280,6 +283,22 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
         output::write_chart(p, &rotorlab_report::stability::log_dec_chart(&r))?;
         if !a.json {
             println!("log decrement plot written to {}", p.display());
+        }
+    }
+    if let Some(p) = &a.shape {
+        let Some(t) = r.thresholds.first() else {
+            return Err(anyhow!(
+                "--shape: no mode crosses log dec = 0 in the speed range, so there is no threshold shape to plot"
+            )
+            .into());
+        };
+        let t = r.onset.as_ref().unwrap_or(t);
+        output::write_chart(
+            p,
+            &rotorlab_report::lateral::threshold_shape_chart(&model, t),
+        )?;
+        if !a.json {
+            println!("threshold mode shape written to {}", p.display());
         }
     }
     if let Some(p) = &a.q_plot {
