@@ -10,6 +10,7 @@
 //! 500-element rotor against a dense solve, which takes about a minute).
 
 use rotorlab_lateral::analysis::campbell::{CampbellOptions, campbell};
+use rotorlab_lateral::analysis::frf::{Direction, Dof, FrfKind, FrfOptions, Sweep, frf};
 use rotorlab_lateral::analysis::modal::{ModalOptions, modal};
 use rotorlab_lateral::analysis::response::{
     Probe, Unbalance, UnbalanceOptions, unbalance_response,
@@ -100,6 +101,25 @@ fn main() {
         println!(
             "      unbalance response, 4 probes, 1000 speeds: {:>8.1} ms",
             t_unb.as_secs_f64() * 1e3
+        );
+        // FRF: 2 input columns, 4 outputs, 1000 frequencies at 500 rad/s
+        let dof = |node, direction| Dof { node, direction };
+        let fopts = FrfOptions {
+            sweep: Sweep::Fixed { speed_rad_s: 500.0 },
+            frequencies: (1..=1000).map(|i| i as f64).collect(),
+            inputs: vec![dof(nodes / 2, Direction::X), dof(nodes / 2, Direction::Y)],
+            outputs: vec![
+                dof(0, Direction::X),
+                dof(nodes / 4, Direction::X),
+                dof(nodes / 2, Direction::X),
+                dof(nodes - 1, Direction::Y),
+            ],
+            kind: FrfKind::Receptance,
+        };
+        let (t_frf, _) = time(5, || frf(&model, &fopts).expect("frf"));
+        println!(
+            "      FRF, 2 inputs x 4 outputs, 1000 frequencies: {:>8.1} ms",
+            t_frf.as_secs_f64() * 1e3
         );
         // agreement with a full dense solve (every root of the 2n-state problem)
         if n == 100 || dense500 {
