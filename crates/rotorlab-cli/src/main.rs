@@ -39,6 +39,8 @@ enum Command {
     Stability(commands::stability::Args),
     /// API 617 / API 684 lateral analysis: unbalance cases, AF, separation margins, limits, Level I
     Api617(commands::api617::Args),
+    /// Bearing and damper coefficients from geometry and operating conditions, against speed
+    Bearing(commands::bearing::Args),
     /// ISO 21940-11 permissible residual unbalance for a balance grade, split over two planes
     Iso21940(commands::iso21940::Args),
     /// Convert a ROSS-saved rotor (or a native model) to the native TOML/JSON format
@@ -106,6 +108,7 @@ fn main() -> ExitCode {
         Command::Static(a) => commands::statics::run(a, &ctx),
         Command::Stability(a) => commands::stability::run(a, &ctx),
         Command::Api617(a) => commands::api617::run(a, &ctx),
+        Command::Bearing(a) => commands::bearing::run(a, &ctx),
         Command::Iso21940(a) => commands::iso21940::run(a, &ctx),
         Command::Convert(a) => commands::convert::run(a, &ctx),
         Command::Info(a) => commands::info::run(a, &ctx),

@@ -7,6 +7,7 @@
 //! frequencies, N/m for stiffness).
 
 pub mod api617;
+pub mod bearings;
 pub mod forced;
 pub mod lateral;
 pub mod stability;

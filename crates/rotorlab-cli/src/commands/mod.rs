@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod api617;
+pub mod bearing;
 pub mod campbell;
 pub mod convert;
 pub mod demo;

@@ -1,0 +1,229 @@
+//! Bearing definition files (TOML, or JSON with the same keys): values with units as in the
+//! rotor model files. Documented in docs/bearings.md.
+
+use crate::sfd::{Film, SfdModel, SqueezeFilmDamper};
+use crate::short::ShortBearing;
+use crate::{BearingError, LoadFrame, OperatingPoint};
+use rotorlab_core::units::{Quantity, Value};
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Raw {
+    name: Option<String>,
+    #[serde(rename = "type")]
+    kind: String,
+    diameter: Option<Value>,
+    radius: Option<Value>,
+    length: Value,
+    clearance: Value,
+    viscosity: Value,
+    model: Option<String>,
+    film: Option<String>,
+    eccentricity_ratio: Option<f64>,
+    centring_stiffness: Option<Value>,
+}
+
+/// A bearing or damper definition.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BearingDef {
+    /// short plain journal bearing
+    Short {
+        /// name
+        name: String,
+        /// the bearing
+        bearing: ShortBearing,
+    },
+    /// squeeze-film damper
+    Sfd {
+        /// name
+        name: String,
+        /// the damper
+        damper: SqueezeFilmDamper,
+    },
+}
+
+impl BearingDef {
+    /// Name of the bearing.
+    pub fn name(&self) -> &str {
+        match self {
+            BearingDef::Short { name, .. } | BearingDef::Sfd { name, .. } => name,
+        }
+    }
+
+    /// Kind label.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            BearingDef::Short { .. } => "short plain journal bearing (Ocvirk, half film)",
+            BearingDef::Sfd { .. } => "squeeze-film damper (centred circular orbit)",
+        }
+    }
+
+    /// Whether the definition needs a load.
+    pub fn needs_load(&self) -> bool {
+        matches!(self, BearingDef::Short { .. })
+    }
+
+    /// Operating points at `speeds` (rad/s; the whirl frequencies of a damper) under
+    /// `load_n` (N) acting along `frame` (ignored by dampers).
+    pub fn operating_points(
+        &self,
+        speeds: &[f64],
+        load_n: Option<f64>,
+        frame: &LoadFrame,
+    ) -> Result<Vec<OperatingPoint>, BearingError> {
+        match self {
+            BearingDef::Short { bearing, .. } => {
+                let w = load_n.ok_or_else(|| {
+                    BearingError::invalid("load", "a journal bearing needs a load (e.g. 5kN)")
+                })?;
+                speeds
+                    .iter()
+                    .map(|s| bearing.operating_point(w, *s, frame))
+                    .collect()
+            }
+            BearingDef::Sfd { damper, .. } => {
+                speeds.iter().map(|s| damper.operating_point(*s)).collect()
+            }
+        }
+    }
+}
+
+/// Parse a definition (TOML, or JSON when the text starts with `{`); `file` names errors.
+pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
+    let raw: Raw = if text.trim_start().starts_with('{') {
+        serde_json::from_str(text).map_err(|e| BearingError::File {
+            file: file.into(),
+            message: e.to_string(),
+        })?
+    } else {
+        toml::from_str(text).map_err(|e| BearingError::File {
+            file: file.into(),
+            message: e.to_string(),
+        })?
+    };
+    let si = |v: &Value, q: Quantity, f: &str| {
+        v.si(q, f)
+            .map_err(|e| BearingError::invalid(format!("{file}: {f}"), e.to_string()))
+    };
+    let radius = match (&raw.diameter, &raw.radius) {
+        (Some(d), None) => si(d, Quantity::Length, "diameter")? / 2.0,
+        (None, Some(r)) => si(r, Quantity::Length, "radius")?,
+        _ => {
+            return Err(BearingError::invalid(
+                format!("{file}: diameter"),
+                "give either 'diameter' or 'radius' of the journal",
+            ));
+        }
+    };
+    let length = si(&raw.length, Quantity::Length, "length")?;
+    let clearance = si(&raw.clearance, Quantity::Length, "clearance")?;
+    let viscosity = si(&raw.viscosity, Quantity::Viscosity, "viscosity")?;
+    let name = raw.name.clone().unwrap_or_else(|| {
+        std::path::Path::new(file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().to_string())
+            .unwrap_or_else(|| "bearing".into())
+    });
+    let wrap = |e: BearingError| match e {
+        BearingError::Invalid { field, message } => {
+            BearingError::invalid(format!("{file}: {field}"), message)
+        }
+        e => e,
+    };
+    let only = |present: bool, key: &str, kind: &str| {
+        if present {
+            Err(BearingError::invalid(
+                format!("{file}: {key}"),
+                format!("'{key}' does not apply to type = \"{kind}\""),
+            ))
+        } else {
+            Ok(())
+        }
+    };
+    match raw.kind.as_str() {
+        "short" => {
+            only(raw.model.is_some(), "model", "short")?;
+            only(raw.film.is_some(), "film", "short")?;
+            only(
+                raw.eccentricity_ratio.is_some(),
+                "eccentricity_ratio",
+                "short",
+            )?;
+            only(
+                raw.centring_stiffness.is_some(),
+                "centring_stiffness",
+                "short",
+            )?;
+            let bearing = ShortBearing {
+                radius_m: radius,
+                length_m: length,
+                clearance_m: clearance,
+                viscosity_pa_s: viscosity,
+            };
+            bearing.validate().map_err(wrap)?;
+            Ok(BearingDef::Short { name, bearing })
+        }
+        "sfd" => {
+            let model = match raw.model.as_deref() {
+                None | Some("short") => SfdModel::Short,
+                Some("long") => SfdModel::Long,
+                Some(m) => {
+                    return Err(BearingError::invalid(
+                        format!("{file}: model"),
+                        format!("unknown damper model '{m}'; expected \"short\" or \"long\""),
+                    ));
+                }
+            };
+            let film = match raw.film.as_deref() {
+                None | Some("pi") => Film::Pi,
+                Some("2pi") => Film::TwoPi,
+                Some(f) => {
+                    return Err(BearingError::invalid(
+                        format!("{file}: film"),
+                        format!(
+                            "unknown film '{f}'; expected \"pi\" (cavitated) or \"2pi\" (full)"
+                        ),
+                    ));
+                }
+            };
+            let eccentricity_ratio = raw.eccentricity_ratio.ok_or_else(|| {
+                BearingError::invalid(
+                    format!("{file}: eccentricity_ratio"),
+                    "a damper needs the orbit radius over the clearance, e.g. eccentricity_ratio = 0.3",
+                )
+            })?;
+            let centring = match &raw.centring_stiffness {
+                Some(v) => si(v, Quantity::Stiffness, "centring_stiffness")?,
+                None => 0.0,
+            };
+            let damper = SqueezeFilmDamper {
+                radius_m: radius,
+                length_m: length,
+                clearance_m: clearance,
+                viscosity_pa_s: viscosity,
+                eccentricity_ratio,
+                model,
+                film,
+                centring_stiffness_n_m: centring,
+            };
+            damper.validate().map_err(wrap)?;
+            Ok(BearingDef::Sfd { name, damper })
+        }
+        other => Err(BearingError::invalid(
+            format!("{file}: type"),
+            format!(
+                "unknown bearing type '{other}'; this version has \"short\" (plain journal, short-bearing theory) and \"sfd\" (squeeze-film damper)"
+            ),
+        )),
+    }
+}
+
+/// Read a definition file.
+pub fn load(path: &std::path::Path) -> Result<BearingDef, BearingError> {
+    let text = std::fs::read_to_string(path).map_err(|e| BearingError::File {
+        file: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    parse(&text, &path.display().to_string())
+}

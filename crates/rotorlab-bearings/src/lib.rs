@@ -1,0 +1,194 @@
+//! # rotorlab-bearings
+//!
+//! Bearing and seal calculators: from geometry and operating conditions to the linearised
+//! stiffness and damping coefficients a rotor model uses, per speed, as the core crate's
+//! [`CoefficientTable`].
+//!
+//! Implemented so far: the short (Ocvirk) plain journal bearing in closed form ([`short`]) and
+//! squeeze-film dampers on a centred circular orbit, short and long, π and 2π films ([`sfd`]).
+//! The finite-length Reynolds solver, tilting pads, seals, rolling-element and magnetic
+//! bearings are to come (docs/bearings.md).
+//!
+//! Conventions (docs/conventions.md): the force of the bearing on the shaft is
+//! `F = −K q − C q'`, row = force direction, column = motion direction, in the rotor frame
+//! (x horizontal, y vertical, rotation from +x towards +y). The load is the force the journal
+//! puts on the bearing; by default it acts along −y (gravity).
+
+pub mod file;
+pub mod sfd;
+pub mod short;
+
+use rotorlab_core::coeff::{CoefficientTable, Coefficients};
+use rotorlab_core::interp::{Extrapolation, Method};
+use serde::Serialize;
+
+/// Errors of the bearing calculators.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BearingError {
+    /// a field has a value outside its domain
+    #[error("{field}: {message}")]
+    Invalid {
+        /// field name
+        field: String,
+        /// what is wrong and what was expected
+        message: String,
+    },
+    /// the bearing cannot carry the load at this speed
+    #[error(
+        "no equilibrium at {speed_rpm:.1} rpm for a load of {load_n} N: {detail} (eccentricity ratio reached {eccentricity})"
+    )]
+    NoEquilibrium {
+        /// speed, rpm
+        speed_rpm: f64,
+        /// load, N
+        load_n: f64,
+        /// eccentricity ratio reached
+        eccentricity: f64,
+        /// explanation
+        detail: String,
+    },
+    /// a definition file could not be read or parsed
+    #[error("{file}: {message}")]
+    File {
+        /// file name
+        file: String,
+        /// what is wrong
+        message: String,
+    },
+}
+
+impl BearingError {
+    /// Shorthand for [`BearingError::Invalid`].
+    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+        BearingError::Invalid {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// Where the load acts: the unit vector of the load on the bearing in the rotor frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LoadFrame {
+    /// direction of the load (force of the journal on the bearing), unit vector (x, y)
+    pub load_direction: [f64; 2],
+}
+
+impl Default for LoadFrame {
+    /// Load along −y (gravity).
+    fn default() -> Self {
+        LoadFrame {
+            load_direction: [0.0, -1.0],
+        }
+    }
+}
+
+impl LoadFrame {
+    /// A load at `angle` rad from +x towards +y (−π/2 is −y).
+    pub fn from_angle(angle: f64) -> Self {
+        let (s, c) = angle.sin_cos();
+        let clean = |v: f64| if v.abs() < 1e-15 { 0.0 } else { v };
+        LoadFrame {
+            load_direction: [clean(c), clean(s)],
+        }
+    }
+
+    /// The load frame's axes in the rotor frame: y′ opposite the load (the fluid force on the
+    /// journal), x′ = y′ turned by −90° (for a load along −y: x′ = +x, y′ = +y).
+    fn axes(&self) -> ([f64; 2], [f64; 2]) {
+        let y = [-self.load_direction[0], -self.load_direction[1]];
+        let x = [y[1], -y[0]];
+        (x, y)
+    }
+
+    /// A vector from the load frame to the rotor frame.
+    pub fn to_rotor(&self, v: [f64; 2]) -> [f64; 2] {
+        let (x, y) = self.axes();
+        [v[0] * x[0] + v[1] * y[0], v[0] * x[1] + v[1] * y[1]]
+    }
+}
+
+/// `R A Rᵀ`: a 2×2 coefficient matrix from the load frame to the rotor frame.
+pub(crate) fn mat_rotate(a: &[[f64; 2]; 2], frame: &LoadFrame) -> [[f64; 2]; 2] {
+    let (x, y) = frame.axes();
+    let r = [[x[0], y[0]], [x[1], y[1]]];
+    let mut out = [[0.0; 2]; 2];
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            for k in 0..2 {
+                for l in 0..2 {
+                    *v += r[i][k] * a[k][l] * r[j][l];
+                }
+            }
+        }
+    }
+    out
+}
+
+/// What the dimensionless coefficients refer to.
+pub const FRAME_NOTE: &str = "load frame: x' perpendicular to the load, y' opposite the load (rotation from x' to y'); k*c/W and c*c*omega/W";
+
+/// One operating point of a bearing or damper.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OperatingPoint {
+    /// rotor (or whirl) speed, rpm
+    pub speed_rpm: f64,
+    /// rotor (or whirl) speed, rad/s
+    pub speed_rad_s: f64,
+    /// load, N (`null` for a damper)
+    pub load_n: Option<f64>,
+    /// eccentricity ratio e/c (for a damper: the orbit radius over the clearance)
+    pub eccentricity_ratio: f64,
+    /// attitude angle between the load line and the line of centres, deg (`null` for a damper)
+    pub attitude_angle_deg: Option<f64>,
+    /// Sommerfeld number S = μ N L D / W (R/c)², N in rev/s (`null` for a damper)
+    pub sommerfeld: Option<f64>,
+    /// minimum film thickness c(1 − ε), m
+    pub min_film_m: f64,
+    /// peak film pressure, Pa
+    pub max_pressure_pa: Option<f64>,
+    /// journal centre relative to the bearing centre, rotor frame, m (`null` for a damper)
+    pub journal_position_m: Option<[f64; 2]>,
+    /// stiffness [[kxx, kxy], [kyx, kyy]], N/m, rotor frame (JSON `K`)
+    #[serde(rename = "K")]
+    pub k: [[f64; 2]; 2],
+    /// damping [[cxx, cxy], [cyx, cyy]], N·s/m, rotor frame (JSON `C`)
+    #[serde(rename = "C")]
+    pub c: [[f64; 2]; 2],
+    /// dimensionless stiffness k·c/W in the load frame ([`FRAME_NOTE`]; `null` for a damper)
+    #[serde(rename = "K_dimensionless")]
+    pub k_dimensionless: Option<[[f64; 2]; 2]>,
+    /// dimensionless damping c·c·ω/W in the load frame (`null` for a damper)
+    #[serde(rename = "C_dimensionless")]
+    pub c_dimensionless: Option<[[f64; 2]; 2]>,
+    /// the frame of the dimensionless coefficients
+    pub dimensionless_frame: Option<String>,
+}
+
+impl OperatingPoint {
+    /// The coefficients in the rotor frame.
+    pub fn coefficients(&self) -> Coefficients {
+        Coefficients {
+            k: self.k,
+            c: self.c,
+            m: [[0.0; 2]; 2],
+        }
+    }
+}
+
+/// A table of operating points against speed as the rotor model's coefficient table
+/// (PCHIP interpolation, end values held outside the speeds).
+pub fn coefficient_table(
+    name: &str,
+    points: &[OperatingPoint],
+) -> Result<CoefficientTable, BearingError> {
+    let speeds: Vec<f64> = points.iter().map(|p| p.speed_rad_s).collect();
+    let rows: Vec<[f64; 12]> = points.iter().map(|p| p.coefficients().to_array()).collect();
+    let method = if points.len() >= 3 {
+        Method::Pchip
+    } else {
+        Method::Linear
+    };
+    CoefficientTable::new(name, speeds, &rows, method, Extrapolation::Hold)
+        .map_err(|e| BearingError::invalid(name, e.to_string()))
+}

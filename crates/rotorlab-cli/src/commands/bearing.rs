@@ -1,0 +1,190 @@
+//! `rotorlab bearing`
+
+use crate::Failure;
+use crate::output::{self, Context, opt};
+use crate::specs;
+use anyhow::{Context as _, anyhow};
+use rotorlab_bearings::file::{BearingDef, load};
+use rotorlab_bearings::{BearingError, FRAME_NOTE, LoadFrame, OperatingPoint};
+use rotorlab_core::units::{self, Quantity};
+use serde::Serialize;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Bearing or damper definition (TOML or JSON; docs/bearings.md)
+    pub def: PathBuf,
+    /// Speeds (rotor speeds; whirl frequencies for a damper): START..STOP:COUNT or a comma list
+    #[arg(long)]
+    pub speeds: String,
+    /// Static load on the bearing, with unit (e.g. 5kN); journal bearings only
+    #[arg(long)]
+    pub load: Option<String>,
+    /// Direction of the load from +x towards +y (default -90deg: along -y)
+    #[arg(long, default_value = "-90deg", allow_hyphen_values = true)]
+    pub load_angle: String,
+    /// Print one JSON object instead of tables
+    #[arg(long)]
+    pub json: bool,
+    /// Write speed and the 8 coefficients (SI) as CSV
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write the coefficients against speed to this SVG/PNG file
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
+#[derive(Serialize)]
+struct Output<'a> {
+    bearing: &'a str,
+    kind: &'static str,
+    frame: &'static str,
+    dimensionless_frame: &'static str,
+    load_n: Option<f64>,
+    load_direction: [f64; 2],
+    points: &'a [OperatingPoint],
+}
+
+const FRAME: &str = "rotor frame: x horizontal, y vertical, rotation from +x to +y; F = -K q - C q' on the shaft, row = force direction";
+
+fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[OperatingPoint]) {
+    println!("{} ({})", def.name(), def.kind());
+    if let Some(w) = load {
+        println!(
+            "load {w:.1} N towards ({:.3}, {:.3}); coefficients in the {FRAME}",
+            frame.load_direction[0], frame.load_direction[1]
+        );
+    } else {
+        println!("coefficients in the {FRAME}");
+    }
+    println!(
+        "{:>9}  {:>7}  {:>8}  {:>9}  {:>9}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}",
+        "rpm",
+        "ecc",
+        "att deg",
+        "Sommerf.",
+        "hmin um",
+        "kxx MN/m",
+        "kxy MN/m",
+        "kyx MN/m",
+        "kyy MN/m",
+        "cxx kNs/m",
+        "cxy kNs/m",
+        "cyx kNs/m",
+        "cyy kNs/m"
+    );
+    for p in pts {
+        println!(
+            "{:>9.1}  {:>7.4}  {:>8}  {:>9}  {:>9.3}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}",
+            p.speed_rpm,
+            p.eccentricity_ratio,
+            opt(p.attitude_angle_deg, 2),
+            opt(p.sommerfeld, 4),
+            p.min_film_m * 1e6,
+            p.k[0][0] / 1e6,
+            p.k[0][1] / 1e6,
+            p.k[1][0] / 1e6,
+            p.k[1][1] / 1e6,
+            p.c[0][0] / 1e3,
+            p.c[0][1] / 1e3,
+            p.c[1][0] / 1e3,
+            p.c[1][1] / 1e3
+        );
+    }
+    if pts.iter().any(|p| p.k_dimensionless.is_some()) {
+        println!("dimensionless ({FRAME_NOTE}):");
+        println!(
+            "{:>9}  {:>8}  {:>8}  {:>8}  {:>8}  {:>8}  {:>8}  {:>8}  {:>8}",
+            "rpm", "Kxx", "Kxy", "Kyx", "Kyy", "Cxx", "Cxy", "Cyx", "Cyy"
+        );
+        for p in pts {
+            if let (Some(k), Some(c)) = (p.k_dimensionless, p.c_dimensionless) {
+                println!(
+                    "{:>9.1}  {:>8.4}  {:>8.4}  {:>8.4}  {:>8.4}  {:>8.4}  {:>8.4}  {:>8.4}  {:>8.4}",
+                    p.speed_rpm,
+                    k[0][0],
+                    k[0][1],
+                    k[1][0],
+                    k[1][1],
+                    c[0][0],
+                    c[0][1],
+                    c[1][0],
+                    c[1][1]
+                );
+            }
+        }
+    }
+}
+
+pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
+    let _ = ctx;
+    let def = load(&a.def).map_err(bearing_err)?;
+    let speeds = output::speeds("--speeds", &a.speeds)?;
+    let load_n = match &a.load {
+        Some(s) => Some(units::parse(s, Quantity::Force).map_err(|e| anyhow!("--load: {e}"))?),
+        None => None,
+    };
+    if load_n.is_some() && !def.needs_load() {
+        return Err(anyhow!(
+            "--load: a {} takes no load (its orbit is given by eccentricity_ratio)",
+            def.kind()
+        )
+        .into());
+    }
+    let frame = LoadFrame::from_angle(specs::angle("--load-angle", &a.load_angle)?);
+    let pts = def
+        .operating_points(&speeds, load_n, &frame)
+        .map_err(bearing_err)?;
+    if a.json {
+        output::print_json(
+            "bearing",
+            &Output {
+                bearing: def.name(),
+                kind: def.kind(),
+                frame: FRAME,
+                dimensionless_frame: FRAME_NOTE,
+                load_n,
+                load_direction: frame.load_direction,
+                points: &pts,
+            },
+        )?;
+    } else {
+        print_table(&def, load_n, &frame, &pts);
+    }
+    if let Some(p) = &a.csv {
+        let mut s = String::from(
+            "speed_rpm,eccentricity_ratio,kxx_n_m,kxy_n_m,kyx_n_m,kyy_n_m,cxx_n_s_m,cxy_n_s_m,cyx_n_s_m,cyy_n_s_m\n",
+        );
+        for q in &pts {
+            s.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{}\n",
+                q.speed_rpm,
+                q.eccentricity_ratio,
+                q.k[0][0],
+                q.k[0][1],
+                q.k[1][0],
+                q.k[1][1],
+                q.c[0][0],
+                q.c[0][1],
+                q.c[1][0],
+                q.c[1][1]
+            ));
+        }
+        std::fs::write(p, s).with_context(|| format!("writing {}", p.display()))?;
+    }
+    if let Some(p) = &a.plot {
+        output::write_figure(
+            p,
+            &rotorlab_report::bearings::coefficients_figure(def.name(), &pts),
+        )?;
+        if !a.json {
+            println!("coefficient plot written to {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+/// Bad definitions and loads are input errors (exit code 2); the message names the field.
+fn bearing_err(e: BearingError) -> Failure {
+    anyhow!("{e}").into()
+}

@@ -1,0 +1,102 @@
+//! The command-line contract of `bearing` (docs/cli.md): per speed `speed_rpm`,
+//! `eccentricity_ratio`, `attitude_angle_deg`, `sommerfeld`, `min_film_m`, `K` and `C` as 2×2
+//! arrays in N/m and N·s/m in the rotor frame, and the dimensionless form with its frame.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn repo(p: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(p)
+        .display()
+        .to_string()
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotorlab"))
+        .args(args)
+        .output()
+        .expect("run rotorlab");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Friswell p.181 through the CLI (4 significant figures of the shared reference).
+#[test]
+fn bearing_json_contract() {
+    let def = repo("examples/bearings/short_friswell_p181.toml");
+    let (code, out, err) = run(&[
+        "bearing",
+        &def,
+        "--speeds",
+        "1000rpm,1500rpm",
+        "--load",
+        "525N",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["command"], "bearing");
+    assert!(v["frame"].as_str().unwrap().contains("x horizontal"));
+    let p = &v["points"][1];
+    for f in [
+        "speed_rpm",
+        "eccentricity_ratio",
+        "attitude_angle_deg",
+        "sommerfeld",
+        "min_film_m",
+        "K",
+        "C",
+        "K_dimensionless",
+        "C_dimensionless",
+    ] {
+        assert!(!p[f].is_null(), "missing {f}");
+    }
+    assert!((p["eccentricity_ratio"].as_f64().unwrap() - 0.2663).abs() < 5e-5);
+    let k = |i: usize, j: usize| p["K"][i][j].as_f64().unwrap() / 1e6;
+    assert!((k(0, 0) - 12.81).abs() < 0.005 && (k(0, 1) - 16.39).abs() < 0.005);
+    assert!((k(1, 0) + 25.06).abs() < 0.005 && (k(1, 1) - 8.815).abs() < 0.0005);
+    let c = |i: usize, j: usize| p["C"][i][j].as_f64().unwrap() / 1e3;
+    assert!(
+        (c(0, 0) - 232.9).abs() < 0.05
+            && (c(0, 1) + 81.92).abs() < 0.005
+            && (c(1, 1) - 294.9).abs() < 0.05
+    );
+    // a damper needs no load and reports null journal quantities
+    let (code, out, err) = run(&[
+        "bearing",
+        &repo("examples/bearings/sfd_short_cavitated.toml"),
+        "--speeds",
+        "18600rpm",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let p = &v["points"][0];
+    assert!((p["C"][0][0].as_f64().unwrap() - 118283.84).abs() < 0.2);
+    assert!(p["attitude_angle_deg"].is_null());
+}
+
+/// Bad input: no load for a journal bearing, a load the film cannot carry (no equilibrium,
+/// with the eccentricity reached), a speed without unit.
+#[test]
+fn bearing_bad_input() {
+    let def = repo("examples/bearings/short_friswell_p181.toml");
+    let (code, _, err) = run(&["bearing", &def, "--speeds", "1500rpm"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("needs a load"), "{err}");
+    let (code, _, err) = run(&["bearing", &def, "--speeds", "1500rpm", "--load", "1e9N"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("no equilibrium") && err.contains("0.995"),
+        "{err}"
+    );
+    let (code, _, err) = run(&["bearing", &def, "--speeds", "1500", "--load", "525N"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("unit"), "{err}");
+}
