@@ -1,6 +1,7 @@
 //! Bearing definition files (TOML, or JSON with the same keys): values with units as in the
 //! rotor model files. Documented in docs/bearings.md.
 
+use crate::reynolds::{Cavitation, FiniteBearing, Groove};
 use crate::sfd::{Film, SfdModel, SqueezeFilmDamper};
 use crate::short::ShortBearing;
 use crate::{BearingError, LoadFrame, OperatingPoint};
@@ -22,6 +23,16 @@ struct Raw {
     film: Option<String>,
     eccentricity_ratio: Option<f64>,
     centring_stiffness: Option<Value>,
+    grooves: Option<Vec<RawGroove>>,
+    grid: Option<[usize; 2]>,
+    cavitation: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGroove {
+    angle: Value,
+    width: Value,
 }
 
 /// A bearing or damper definition.
@@ -33,6 +44,13 @@ pub enum BearingDef {
         name: String,
         /// the bearing
         bearing: ShortBearing,
+    },
+    /// finite-length plain journal bearing (Reynolds solver), optionally grooved
+    Plain {
+        /// name
+        name: String,
+        /// the bearing
+        bearing: FiniteBearing,
     },
     /// squeeze-film damper
     Sfd {
@@ -47,7 +65,9 @@ impl BearingDef {
     /// Name of the bearing.
     pub fn name(&self) -> &str {
         match self {
-            BearingDef::Short { name, .. } | BearingDef::Sfd { name, .. } => name,
+            BearingDef::Short { name, .. }
+            | BearingDef::Plain { name, .. }
+            | BearingDef::Sfd { name, .. } => name,
         }
     }
 
@@ -55,13 +75,21 @@ impl BearingDef {
     pub fn kind(&self) -> &'static str {
         match self {
             BearingDef::Short { .. } => "short plain journal bearing (Ocvirk, half film)",
+            BearingDef::Plain { bearing, .. } => match bearing.cavitation {
+                Cavitation::Reynolds => {
+                    "finite-length journal bearing (Reynolds equation, Swift-Stieber cavitation)"
+                }
+                Cavitation::FullFilm => {
+                    "finite-length journal bearing (Reynolds equation, full film)"
+                }
+            },
             BearingDef::Sfd { .. } => "squeeze-film damper (centred circular orbit)",
         }
     }
 
     /// Whether the definition needs a load.
     pub fn needs_load(&self) -> bool {
-        matches!(self, BearingDef::Short { .. })
+        matches!(self, BearingDef::Short { .. } | BearingDef::Plain { .. })
     }
 
     /// Operating points at `speeds` (rad/s; the whirl frequencies of a damper) under
@@ -79,6 +107,17 @@ impl BearingDef {
                 })?;
                 speeds
                     .iter()
+                    .map(|s| bearing.operating_point(w, *s, frame))
+                    .collect()
+            }
+            BearingDef::Plain { bearing, .. } => {
+                let w = load_n.ok_or_else(|| {
+                    BearingError::invalid("load", "a journal bearing needs a load (e.g. 5kN)")
+                })?;
+                // speeds are independent: solve them in parallel
+                use rayon::prelude::*;
+                speeds
+                    .par_iter()
                     .map(|s| bearing.operating_point(w, *s, frame))
                     .collect()
             }
@@ -143,6 +182,9 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
     };
     match raw.kind.as_str() {
         "short" => {
+            only(raw.grooves.is_some(), "grooves", "short")?;
+            only(raw.grid.is_some(), "grid", "short")?;
+            only(raw.cavitation.is_some(), "cavitation", "short")?;
             only(raw.model.is_some(), "model", "short")?;
             only(raw.film.is_some(), "film", "short")?;
             only(
@@ -164,7 +206,54 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
             bearing.validate().map_err(wrap)?;
             Ok(BearingDef::Short { name, bearing })
         }
+        "plain" => {
+            only(raw.model.is_some(), "model", "plain")?;
+            only(raw.film.is_some(), "film", "plain")?;
+            only(
+                raw.eccentricity_ratio.is_some(),
+                "eccentricity_ratio",
+                "plain",
+            )?;
+            only(
+                raw.centring_stiffness.is_some(),
+                "centring_stiffness",
+                "plain",
+            )?;
+            let mut grooves = Vec::new();
+            for (i, g) in raw.grooves.iter().flatten().enumerate() {
+                grooves.push(Groove {
+                    angle: si(&g.angle, Quantity::Angle, &format!("grooves[{i}].angle"))?,
+                    width: si(&g.width, Quantity::Angle, &format!("grooves[{i}].width"))?,
+                });
+            }
+            let [n_theta, n_z] = raw.grid.unwrap_or([72, 12]);
+            let cavitation = match raw.cavitation.as_deref() {
+                None | Some("reynolds") => Cavitation::Reynolds,
+                Some("full-film") => Cavitation::FullFilm,
+                Some(c) => {
+                    return Err(BearingError::invalid(
+                        format!("{file}: cavitation"),
+                        format!("unknown cavitation '{c}'; expected \"reynolds\" or \"full-film\""),
+                    ));
+                }
+            };
+            let bearing = FiniteBearing {
+                radius_m: radius,
+                length_m: length,
+                clearance_m: clearance,
+                viscosity_pa_s: viscosity,
+                grooves,
+                n_theta,
+                n_z,
+                cavitation,
+            };
+            bearing.validate().map_err(wrap)?;
+            Ok(BearingDef::Plain { name, bearing })
+        }
         "sfd" => {
+            only(raw.grooves.is_some(), "grooves", "sfd")?;
+            only(raw.grid.is_some(), "grid", "sfd")?;
+            only(raw.cavitation.is_some(), "cavitation", "sfd")?;
             let model = match raw.model.as_deref() {
                 None | Some("short") => SfdModel::Short,
                 Some("long") => SfdModel::Long,
@@ -213,7 +302,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
         other => Err(BearingError::invalid(
             format!("{file}: type"),
             format!(
-                "unknown bearing type '{other}'; this version has \"short\" (plain journal, short-bearing theory) and \"sfd\" (squeeze-film damper)"
+                "unknown bearing type '{other}'; this version has \"plain\" (finite-length journal bearing, Reynolds solver, optional grooves), \"short\" (plain journal, short-bearing theory) and \"sfd\" (squeeze-film damper)"
             ),
         )),
     }

@@ -15,6 +15,7 @@
 //! puts on the bearing; by default it acts along −y (gravity).
 
 pub mod file;
+pub mod reynolds;
 pub mod sfd;
 pub mod short;
 

@@ -100,3 +100,59 @@ fn bearing_bad_input() {
     assert_eq!(code, 2);
     assert!(err.contains("unit"), "{err}");
 }
+
+/// The finite-length solver through the CLI: a grooved plain bearing over speeds; the
+/// eccentricity falls with speed (the Sommerfeld number rises) and the film balances the
+/// load (checked in the library tests); a bad groove layout is refused.
+#[test]
+fn bearing_plain_finite_length() {
+    let def = repo("examples/bearings/plain_two_axial_groove.toml");
+    let (code, out, err) = run(&[
+        "bearing",
+        &def,
+        "--speeds",
+        "1000rpm..6000rpm:6",
+        "--load",
+        "5kN",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert!(v["kind"].as_str().unwrap().contains("Reynolds"));
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 6);
+    let e: Vec<f64> = pts
+        .iter()
+        .map(|p| p["eccentricity_ratio"].as_f64().unwrap())
+        .collect();
+    let s: Vec<f64> = pts
+        .iter()
+        .map(|p| p["sommerfeld"].as_f64().unwrap())
+        .collect();
+    for w in e.windows(2) {
+        assert!(w[1] < w[0], "{e:?}");
+    }
+    for w in s.windows(2) {
+        assert!(w[1] > w[0], "{s:?}");
+    }
+    let bad =
+        std::env::temp_dir().join(format!("rotorlab-bad-grooves-{}.toml", std::process::id()));
+    std::fs::write(
+        &bad,
+        std::fs::read_to_string(&def).unwrap().replace(
+            "angle = \"-90 deg\", width = \"10 deg\"",
+            "angle = \"95 deg\", width = \"10 deg\"",
+        ),
+    )
+    .unwrap();
+    let (code, _, err) = run(&[
+        "bearing",
+        bad.to_str().unwrap(),
+        "--speeds",
+        "1000rpm",
+        "--load",
+        "5kN",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("overlap"), "{err}");
+}

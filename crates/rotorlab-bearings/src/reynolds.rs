@@ -1,0 +1,710 @@
+//! Finite-length fluid-film journal bearing: Reynolds' equation by finite volumes on the
+//! unwrapped film, Swift–Stieber (Reynolds) cavitation as a complementarity problem, static equilibrium
+//! by Newton iteration on the journal position, and the eight coefficients by two methods:
+//! small-step differences of the full (free-boundary) solution, and the linearised
+//! perturbation equations with the cavitation region of the equilibrium frozen.
+//!
+//! Dimensionless form (θ from +x towards +y, the direction of rotation; ζ = z/R; H = h/c;
+//! P = p c²/(6μΩR²); τ = Ωt; journal centre (X, Y) = (x, y)/c):
+//!
+//! ```text
+//! ∂/∂θ(H³ ∂P/∂θ) + ∂/∂ζ(H³ ∂P/∂ζ) = ∂H/∂θ + 2 ∂H/∂τ,   H = 1 − X cos θ − Y sin θ
+//! ```
+//!
+//! with P = 0 at the bearing ends and in the grooves, periodic in θ, P ≥ 0 (cavitation,
+//! solved as a linear complementarity problem by a primal–dual active-set iteration with a
+//! sparse LU per step). The
+//! grid has `n_theta` cells round the circumference and `n_z` cells over half the length
+//! (the film is symmetric about the mid-plane). The force on the journal is
+//! `F = −∫∫ p (cos θ, sin θ) R dθ dz`.
+
+use crate::{BearingError, FRAME_NOTE, LoadFrame, OperatingPoint};
+use std::f64::consts::PI;
+
+/// An axial groove: a zero-pressure arc (supply pressure neglected).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Groove {
+    /// centre angle, rad, measured from the **load direction** in the direction of rotation
+    pub angle: f64,
+    /// arc width, rad
+    pub width: f64,
+}
+
+/// Cavitation model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Cavitation {
+    /// Swift–Stieber (Reynolds) condition: p ≥ 0 with zero gradient at the film rupture
+    Reynolds,
+    /// full film: negative pressures kept (Sommerfeld); for checks against closed forms
+    FullFilm,
+}
+
+/// A finite-length plain journal bearing with optional axial grooves.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FiniteBearing {
+    /// journal radius R, m
+    pub radius_m: f64,
+    /// bearing length L, m
+    pub length_m: f64,
+    /// radial clearance c, m
+    pub clearance_m: f64,
+    /// dynamic viscosity μ, Pa·s
+    pub viscosity_pa_s: f64,
+    /// axial grooves (zero-pressure arcs)
+    pub grooves: Vec<Groove>,
+    /// cells round the circumference
+    pub n_theta: usize,
+    /// cells over half the length
+    pub n_z: usize,
+    /// cavitation model
+    pub cavitation: Cavitation,
+}
+
+/// A 2×2 coefficient matrix.
+pub type Mat2 = [[f64; 2]; 2];
+/// A dimensionless journal position (X, Y).
+type Position = [f64; 2];
+
+/// A solved film: pressures on the grid (θ fastest) and the dimensionless force.
+#[derive(Clone)]
+pub struct Film {
+    /// P per node (n_theta × (n_z + 1)), index `j * n_theta + i`
+    pub p: Vec<f64>,
+    /// dimensionless force ∫∫ −P (cos θ, sin θ) dθ dζ over the whole length
+    pub force: [f64; 2],
+    /// linear solves used (active-set iterations)
+    pub sweeps: usize,
+    /// the factorised operator on the final pressurised set (reused by the perturbation
+    /// equations, which have the same operator)
+    operator: Option<std::sync::Arc<Operator>>,
+}
+
+impl std::fmt::Debug for Film {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Film")
+            .field("force", &self.force)
+            .field("sweeps", &self.sweeps)
+            .finish()
+    }
+}
+
+impl FiniteBearing {
+    /// Check the inputs.
+    pub fn validate(&self) -> Result<(), BearingError> {
+        for (v, name) in [
+            (self.radius_m, "radius"),
+            (self.length_m, "length"),
+            (self.clearance_m, "clearance"),
+            (self.viscosity_pa_s, "viscosity"),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(BearingError::invalid(
+                    name,
+                    format!("{v} must be a finite number > 0"),
+                ));
+            }
+        }
+        if self.n_theta < 12 || self.n_z < 2 {
+            return Err(BearingError::invalid(
+                "grid",
+                format!(
+                    "{} x {} cells is too coarse (at least 12 round and 2 along half the length)",
+                    self.n_theta, self.n_z
+                ),
+            ));
+        }
+        // grooves must not overlap
+        let mut arcs: Vec<(f64, f64)> = self
+            .grooves
+            .iter()
+            .map(|g| (g.angle.rem_euclid(2.0 * PI), g.width))
+            .collect();
+        arcs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for g in &arcs {
+            if !(g.1.is_finite() && g.1 > 0.0 && g.1 < PI) {
+                return Err(BearingError::invalid(
+                    "grooves",
+                    format!("groove width {} deg must be in (0, 180)", g.1.to_degrees()),
+                ));
+            }
+        }
+        for k in 0..arcs.len() {
+            let (a, b) = (arcs[k], arcs[(k + 1) % arcs.len()]);
+            let gap = if arcs.len() == 1 {
+                2.0 * PI
+            } else {
+                (b.0 - a.0).rem_euclid(2.0 * PI)
+            };
+            if gap < 0.5 * (a.1 + b.1) {
+                return Err(BearingError::invalid(
+                    "grooves",
+                    "grooves overlap: the arcs between them must not be negative",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn zeta_half(&self) -> f64 {
+        self.length_m / (2.0 * self.radius_m)
+    }
+
+    /// Node angle (θ from +x) and whether it lies in a groove, for a load direction at angle
+    /// `load_angle` (rad, from +x).
+    fn groove_mask(&self, load_angle: f64) -> Vec<bool> {
+        let n = self.n_theta;
+        (0..n)
+            .map(|i| {
+                let th = 2.0 * PI * i as f64 / n as f64;
+                self.grooves.iter().any(|g| {
+                    let c = load_angle + g.angle;
+                    let d = (th - c + PI).rem_euclid(2.0 * PI) - PI;
+                    d.abs() <= 0.5 * g.width + 1e-12
+                })
+            })
+            .collect()
+    }
+
+    /// The film thickness at the nodes and cell faces for journal position (X, Y).
+    fn grid(&self, pos: [f64; 2]) -> Result<Grid, BearingError> {
+        let (nt, nz) = (self.n_theta, self.n_z);
+        let dth = 2.0 * PI / nt as f64;
+        let dz = self.zeta_half() / nz as f64;
+        let h = |th: f64| 1.0 - pos[0] * th.cos() - pos[1] * th.sin();
+        let hn: Vec<f64> = (0..nt).map(|i| h(i as f64 * dth)).collect();
+        let hf: Vec<f64> = (0..nt).map(|i| h((i as f64 + 0.5) * dth)).collect();
+        if let Some(v) = hn.iter().chain(&hf).find(|v| **v <= 0.0) {
+            return Err(BearingError::invalid(
+                "position",
+                format!("the journal touches the bearing (film {v:.3e} of the clearance)"),
+            ));
+        }
+        Ok(Grid {
+            nt,
+            nz,
+            dth,
+            ax: 1.0 / (dth * dth),
+            az: 1.0 / (dz * dz),
+            h3f: hf.iter().map(|v| v * v * v).collect(),
+            h3n: hn.iter().map(|v| v * v * v).collect(),
+            hf,
+            hn,
+        })
+    }
+
+    /// Solve the film for journal position (X, Y) and squeeze velocity (X′, Y′) = d(X, Y)/dτ.
+    /// Full film: one linear solve. Reynolds cavitation: the complementarity problem
+    /// `P ≥ 0, A P − b ≥ 0, P·(A P − b) = 0` by a primal–dual active-set iteration (each step a
+    /// sparse LU solve on the pressurised nodes), warm-started from `start`.
+    pub fn solve(
+        &self,
+        pos: [f64; 2],
+        vel: [f64; 2],
+        mask: &[bool],
+        start: Option<&[f64]>,
+    ) -> Result<Film, BearingError> {
+        let g = self.grid(pos)?;
+        let (nt, nz) = (g.nt, g.nz);
+        let n = nt * (nz + 1);
+        // source per node: ∂H/∂θ (conservative) + 2 ∂H/∂τ; b = −source
+        let src: Vec<f64> = (0..nt)
+            .map(|i| {
+                let th = i as f64 * g.dth;
+                (g.hf[i] - g.hf[(i + nt - 1) % nt]) / g.dth
+                    - 2.0 * (vel[0] * th.cos() + vel[1] * th.sin())
+            })
+            .collect();
+        let free = |k: usize| k < nt * nz && !mask[k % nt];
+        let mut active: Vec<bool> = match start {
+            Some(s) if s.len() == n && self.cavitation == Cavitation::Reynolds => {
+                (0..n).map(|k| free(k) && s[k] > 0.0).collect()
+            }
+            _ => (0..n).map(free).collect(),
+        };
+        let mut p = vec![0.0; n];
+        for it in 0..200 {
+            let op = std::sync::Arc::new(Operator::new(&g, &active)?);
+            let mut rhs: Vec<f64> = op.unknowns.iter().map(|&k| -src[k % nt]).collect();
+            op.solve(&mut rhs);
+            p.iter_mut().for_each(|v| *v = 0.0);
+            for (u, &k) in op.unknowns.iter().enumerate() {
+                p[k] = rhs[u];
+            }
+            if self.cavitation == Cavitation::FullFilm {
+                return Ok(Film {
+                    force: self.integrate(&p),
+                    p,
+                    sweeps: 1,
+                    operator: Some(op),
+                });
+            }
+            // next active set: pressurised nodes stay, cavitated nodes whose flow balance
+            // would push the pressure up join
+            let mut next = vec![false; n];
+            let mut changed = false;
+            for k in 0..n {
+                if !free(k) {
+                    continue;
+                }
+                next[k] = if active[k] {
+                    p[k] > 0.0
+                } else {
+                    g.residual(&p, k, src[k % nt]) < 0.0
+                };
+                changed |= next[k] != active[k];
+            }
+            if !changed {
+                return Ok(Film {
+                    force: self.integrate(&p),
+                    p,
+                    sweeps: it + 1,
+                    operator: Some(op),
+                });
+            }
+            active = next;
+        }
+        Err(BearingError::invalid(
+            "grid",
+            "the cavitation (active-set) iteration did not settle in 200 steps",
+        ))
+    }
+
+    /// Dimensionless force of a pressure field: −∫∫ P (cos θ, sin θ) dθ dζ over the whole
+    /// length (trapezoid in ζ over the half, doubled).
+    fn integrate(&self, p: &[f64]) -> [f64; 2] {
+        let (nt, nz) = (self.n_theta, self.n_z);
+        let dth = 2.0 * PI / nt as f64;
+        let dz = self.zeta_half() / nz as f64;
+        let mut f = [0.0; 2];
+        for j in 0..=nz {
+            let wz = if j == 0 || j == nz { 0.5 } else { 1.0 } * dz * 2.0;
+            for i in 0..nt {
+                let th = i as f64 * dth;
+                let v = p[j * nt + i] * wz * dth;
+                f[0] -= v * th.cos();
+                f[1] -= v * th.sin();
+            }
+        }
+        f
+    }
+
+    /// Newton equilibrium: the journal position (X, Y) where the fluid force balances a
+    /// dimensionless load `wd` along `dir` (unit vector of the load on the bearing), with the
+    /// Jacobian from the perturbation equations. Returns the position, the film and the
+    /// dimensionless stiffness and damping there.
+    fn equilibrium(
+        &self,
+        wd: f64,
+        dir: [f64; 2],
+        mask: &[bool],
+        speed_rpm: f64,
+        load_n: f64,
+    ) -> Result<(Position, Film, Mat2, Mat2), BearingError> {
+        // start: the short-bearing eccentricity for this load, or 0.3 when it is unavailable
+        let mut pos = [0.3 * dir[0], 0.3 * dir[1]];
+        let mut film = self.solve(pos, [0.0, 0.0], mask, None)?;
+        let target = [-wd * dir[0], -wd * dir[1]];
+        for _ in 0..60 {
+            let r = [film.force[0] - target[0], film.force[1] - target[1]];
+            let (k, cdamp) = self.perturbation(pos, mask, &film)?;
+            if r[0].hypot(r[1]) <= 1e-9 * wd {
+                return Ok((pos, film, k, cdamp));
+            }
+            // F(pos + d) ≈ F − K d = target ⇒ K d = r
+            let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
+            if det.abs() < 1e-300 {
+                break;
+            }
+            let mut d = [
+                (k[1][1] * r[0] - k[0][1] * r[1]) / det,
+                (-k[1][0] * r[0] + k[0][0] * r[1]) / det,
+            ];
+            // keep the journal inside 0.995 of the clearance
+            let mut step = 1.0;
+            loop {
+                let np = [pos[0] + step * d[0], pos[1] + step * d[1]];
+                if np[0].hypot(np[1]) < 0.995 {
+                    d = [step * d[0], step * d[1]];
+                    break;
+                }
+                step *= 0.5;
+                if step < 1e-6 {
+                    return Err(BearingError::NoEquilibrium {
+                        speed_rpm,
+                        load_n,
+                        eccentricity: pos[0].hypot(pos[1]),
+                        detail: "the Newton iteration drives the journal to the wall".into(),
+                    });
+                }
+            }
+            pos = [pos[0] + d[0], pos[1] + d[1]];
+            film = self.solve(pos, [0.0, 0.0], mask, Some(&film.p))?;
+        }
+        Err(BearingError::NoEquilibrium {
+            speed_rpm,
+            load_n,
+            eccentricity: pos[0].hypot(pos[1]),
+            detail: "Newton's iteration did not converge in 60 steps".into(),
+        })
+    }
+
+    /// Dimensionless stiffness −∂F/∂(X, Y) by central differences of the full solution.
+    fn stiffness_fd(
+        &self,
+        pos: [f64; 2],
+        mask: &[bool],
+        f0: &Film,
+    ) -> Result<[[f64; 2]; 2], BearingError> {
+        let d = 1e-5;
+        let mut k = [[0.0; 2]; 2];
+        for j in 0..2 {
+            let (mut a, mut b) = (pos, pos);
+            a[j] += d;
+            b[j] -= d;
+            let fa = self.solve(a, [0.0, 0.0], mask, Some(&f0.p))?;
+            let fb = self.solve(b, [0.0, 0.0], mask, Some(&f0.p))?;
+            for (i, row) in k.iter_mut().enumerate() {
+                row[j] = -(fa.force[i] - fb.force[i]) / (2.0 * d);
+            }
+        }
+        Ok(k)
+    }
+
+    /// Dimensionless damping −∂F/∂(X′, Y′) by central differences of the full solution.
+    fn damping_fd(
+        &self,
+        pos: [f64; 2],
+        mask: &[bool],
+        f0: &Film,
+    ) -> Result<[[f64; 2]; 2], BearingError> {
+        let d = 1e-5;
+        let mut c = [[0.0; 2]; 2];
+        for j in 0..2 {
+            let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+            a[j] = d;
+            b[j] = -d;
+            let fa = self.solve(pos, a, mask, Some(&f0.p))?;
+            let fb = self.solve(pos, b, mask, Some(&f0.p))?;
+            for (i, row) in c.iter_mut().enumerate() {
+                row[j] = -(fa.force[i] - fb.force[i]) / (2.0 * d);
+            }
+        }
+        Ok(c)
+    }
+
+    /// Dimensionless stiffness and damping from the linearised perturbation equations with
+    /// the cavitated region of the film `f0` frozen: for each perturbation q ∈ {X, Y, X′, Y′}
+    /// solve `∇·(H³∇P_q) = s_q − ∇·(3H²H_q∇P₀)` on the pressurised nodes (P_q = 0 elsewhere).
+    pub fn perturbation(
+        &self,
+        pos: [f64; 2],
+        mask: &[bool],
+        f0: &Film,
+    ) -> Result<(Mat2, Mat2), BearingError> {
+        let g = self.grid(pos)?;
+        let (nt, nz) = (g.nt, g.nz);
+        let active: Vec<bool> = (0..nt * (nz + 1))
+            .map(|k| k < nt * nz && !mask[k % nt] && f0.p[k] > 0.0)
+            .collect();
+        // the film's final operator is this one (same pressurised set) unless the film was
+        // solved with a squeeze velocity or full film (then every free node is active)
+        let op = match &f0.operator {
+            Some(op)
+                if op.unknowns.iter().all(|&k| active[k])
+                    && op.unknowns.len() == active.iter().filter(|a| **a).count() =>
+            {
+                op.clone()
+            }
+            _ => std::sync::Arc::new(Operator::new(&g, &active)?),
+        };
+        let p0 = &f0.p;
+        let mut k = [[0.0; 2]; 2];
+        let mut c = [[0.0; 2]; 2];
+        for q in 0..4 {
+            // ∂H/∂X = −cos θ, ∂H/∂Y = −sin θ (displacements); velocities change only ∂H/∂τ
+            let hq = |th: f64| match q {
+                0 => -th.cos(),
+                1 => -th.sin(),
+                _ => 0.0,
+            };
+            let hqf: Vec<f64> = (0..nt).map(|i| hq((i as f64 + 0.5) * g.dth)).collect();
+            let hqn: Vec<f64> = (0..nt).map(|i| hq(i as f64 * g.dth)).collect();
+            let mut rhs = Vec::with_capacity(op.unknowns.len());
+            for &idx in &op.unknowns {
+                let (i, j) = (idx % nt, idx / nt);
+                let th = i as f64 * g.dth;
+                let im = (i + nt - 1) % nt;
+                let ip = (i + 1) % nt;
+                // source of the perturbed right-hand side
+                let s = match q {
+                    0 | 1 => (hqf[i] - hqf[im]) / g.dth,
+                    2 => -2.0 * th.cos(),
+                    _ => -2.0 * th.sin(),
+                };
+                // ∇·(3H²H_q ∇P₀) with the same stencil
+                let gw = 3.0 * g.hf[im] * g.hf[im] * hqf[im] * g.ax;
+                let ge = 3.0 * g.hf[i] * g.hf[i] * hqf[i] * g.ax;
+                let gz = 3.0 * g.hn[i] * g.hn[i] * hqn[i] * g.az;
+                let up = p0[(j + 1) * nt + i];
+                let down = if j == 0 { up } else { p0[(j - 1) * nt + i] };
+                let l0 = ge * (p0[j * nt + ip] - p0[idx]) - gw * (p0[idx] - p0[j * nt + im])
+                    + gz * (up - 2.0 * p0[idx] + down);
+                rhs.push(-(s - l0));
+            }
+            op.solve(&mut rhs);
+            let mut pq = vec![0.0; nt * (nz + 1)];
+            for (u, &n) in op.unknowns.iter().enumerate() {
+                pq[n] = rhs[u];
+            }
+            let f = self.integrate(&pq);
+            for i in 0..2 {
+                if q < 2 {
+                    k[i][q] = -f[i];
+                } else {
+                    c[i][q - 2] = -f[i];
+                }
+            }
+        }
+        Ok((k, c))
+    }
+
+    /// The operating point for a load `load_n` (N) along `frame` at speed `omega` (rad/s):
+    /// equilibrium, then the coefficients from the perturbation equations.
+    pub fn operating_point(
+        &self,
+        load_n: f64,
+        omega: f64,
+        frame: &LoadFrame,
+    ) -> Result<OperatingPoint, BearingError> {
+        Ok(self.solve_point(load_n, omega, frame, false)?.0)
+    }
+
+    /// As [`FiniteBearing::operating_point`], and also the coefficients by small-step
+    /// differences of the full free-boundary solution: returns the point and the largest
+    /// difference between the two methods, relative to the largest coefficient of each matrix.
+    pub fn operating_point_checked(
+        &self,
+        load_n: f64,
+        omega: f64,
+        frame: &LoadFrame,
+    ) -> Result<(OperatingPoint, f64), BearingError> {
+        self.solve_point(load_n, omega, frame, true)
+    }
+
+    fn solve_point(
+        &self,
+        load_n: f64,
+        omega: f64,
+        frame: &LoadFrame,
+        check: bool,
+    ) -> Result<(OperatingPoint, f64), BearingError> {
+        self.validate()?;
+        if !(load_n.is_finite() && load_n > 0.0) {
+            return Err(BearingError::invalid(
+                "load",
+                format!("{load_n} N must be > 0"),
+            ));
+        }
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(BearingError::invalid(
+                "speed",
+                format!("{omega} rad/s: a hydrodynamic bearing needs a speed > 0"),
+            ));
+        }
+        let (r, c, mu) = (self.radius_m, self.clearance_m, self.viscosity_pa_s);
+        // F = (6μΩR⁴/c²) F̄
+        let scale = 6.0 * mu * omega * r.powi(4) / (c * c);
+        let wd = load_n / scale;
+        let dir = frame.load_direction;
+        let load_angle = dir[1].atan2(dir[0]);
+        let mask = self.groove_mask(load_angle);
+        let speed_rpm = omega * 30.0 / PI;
+        let (pos, film, kd, cd) = self.equilibrium(wd, dir, &mask, speed_rpm, load_n)?;
+        // rotor-frame dimensional coefficients: K = scale/c · K̄, C = scale/(cΩ) · C̄
+        let k = [
+            [kd[0][0] * scale / c, kd[0][1] * scale / c],
+            [kd[1][0] * scale / c, kd[1][1] * scale / c],
+        ];
+        let cc = [
+            [
+                cd[0][0] * scale / (c * omega),
+                cd[0][1] * scale / (c * omega),
+            ],
+            [
+                cd[1][0] * scale / (c * omega),
+                cd[1][1] * scale / (c * omega),
+            ],
+        ];
+        // dimensionless k c/W, c c ω/W in the load frame: rotate the rotor-frame matrices back
+        let to_load = |m: &[[f64; 2]; 2], f: f64| {
+            // R^T M R with R the load-frame axes
+            let (x, y) = frame_axes(frame);
+            let rt = [[x[0], x[1]], [y[0], y[1]]];
+            let mut o = [[0.0; 2]; 2];
+            for (i, row) in o.iter_mut().enumerate() {
+                for (j, v) in row.iter_mut().enumerate() {
+                    for a in 0..2 {
+                        for b in 0..2 {
+                            *v += rt[i][a] * m[a][b] * rt[j][b];
+                        }
+                    }
+                }
+            }
+            o.map(|row| row.map(|v| v * f))
+        };
+        let e = pos[0].hypot(pos[1]);
+        // attitude: angle between the load direction and the line of centres
+        let phi = {
+            let a = pos[1].atan2(pos[0]) - load_angle;
+            ((a + PI).rem_euclid(2.0 * PI) - PI).abs()
+        };
+        // p = P · 6μΩR²/c²
+        let pmax = film.p.iter().fold(0.0f64, |m, v| m.max(*v)) * scale / (r * r);
+        let n_rev = omega / (2.0 * PI);
+        let point = OperatingPoint {
+            speed_rpm,
+            speed_rad_s: omega,
+            load_n: Some(load_n),
+            eccentricity_ratio: e,
+            attitude_angle_deg: Some(phi.to_degrees()),
+            sommerfeld: Some(mu * n_rev * self.length_m * 2.0 * r / load_n * (r / c).powi(2)),
+            min_film_m: c * (1.0 - e),
+            max_pressure_pa: Some(pmax),
+            journal_position_m: Some([pos[0] * c, pos[1] * c]),
+            k,
+            c: cc,
+            k_dimensionless: Some(to_load(&k, c / load_n)),
+            c_dimensionless: Some(to_load(&cc, c * omega / load_n)),
+            dimensionless_frame: Some(FRAME_NOTE.to_string()),
+        };
+        let diff = if check {
+            let kf = self.stiffness_fd(pos, &mask, &film)?;
+            let cf = self.damping_fd(pos, &mask, &film)?;
+            let kn = kd.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            let cn = cd.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            let mut d: f64 = 0.0;
+            for i in 0..2 {
+                for j in 0..2 {
+                    d = d.max((kd[i][j] - kf[i][j]).abs() / kn);
+                    d = d.max((cd[i][j] - cf[i][j]).abs() / cn);
+                }
+            }
+            d
+        } else {
+            0.0
+        };
+        Ok((point, diff))
+    }
+}
+
+fn frame_axes(frame: &LoadFrame) -> ([f64; 2], [f64; 2]) {
+    let y = [-frame.load_direction[0], -frame.load_direction[1]];
+    ([y[1], -y[0]], y)
+}
+
+/// Film thickness on the grid and the stencil weights.
+struct Grid {
+    nt: usize,
+    nz: usize,
+    dth: f64,
+    ax: f64,
+    az: f64,
+    hf: Vec<f64>,
+    hn: Vec<f64>,
+    h3f: Vec<f64>,
+    h3n: Vec<f64>,
+}
+
+impl Grid {
+    /// Stencil of node `k` (θ index i, ζ index j): (neighbour node, weight) pairs and the
+    /// diagonal, for `diag·P_k − Σ w P_nb = −source` (the mid-plane ghost mirrors the node
+    /// above; the end row nz is P = 0 and is not a neighbour).
+    fn stencil(&self, k: usize) -> (f64, [(usize, f64); 4], usize) {
+        let (nt, nz) = (self.nt, self.nz);
+        let (i, j) = (k % nt, k / nt);
+        let (im, ip) = ((i + nt - 1) % nt, (i + 1) % nt);
+        let (w, e) = (self.h3f[im] * self.ax, self.h3f[i] * self.ax);
+        let zc = self.h3n[i] * self.az;
+        let mut nb = [(usize::MAX, 0.0); 4];
+        let mut m = 0;
+        nb[m] = (j * nt + im, w);
+        m += 1;
+        nb[m] = (j * nt + ip, e);
+        m += 1;
+        if j + 1 < nz {
+            nb[m] = ((j + 1) * nt + i, if j == 0 { 2.0 * zc } else { zc });
+            m += 1;
+        }
+        if j > 0 {
+            nb[m] = ((j - 1) * nt + i, zc);
+            m += 1;
+        }
+        (w + e + 2.0 * zc, nb, m)
+    }
+
+    /// `(A P)_k − b_k` of a node: the complementarity residual (≥ 0 where cavitated).
+    fn residual(&self, p: &[f64], k: usize, source: f64) -> f64 {
+        let (d, nb, m) = self.stencil(k);
+        let mut r = d * p[k] + source;
+        for &(n, w) in &nb[..m] {
+            r -= w * p[n];
+        }
+        r
+    }
+}
+
+/// The discrete Reynolds operator on a set of unknown nodes, factorised.
+struct Operator {
+    unknowns: Vec<usize>,
+    lu: std::sync::Mutex<rotorlab_core::sparse::LuSolver<f64>>,
+}
+
+impl Operator {
+    fn new(g: &Grid, active: &[bool]) -> Result<Self, BearingError> {
+        let unknowns: Vec<usize> = (0..active.len()).filter(|&n| active[n]).collect();
+        if unknowns.is_empty() {
+            return Err(BearingError::invalid(
+                "film",
+                "no pressurised node: the film carries no load",
+            ));
+        }
+        let mut number = vec![usize::MAX; active.len()];
+        for (u, &n) in unknowns.iter().enumerate() {
+            number[n] = u;
+        }
+        let mut entries: Vec<(usize, usize, f64)> = Vec::with_capacity(5 * unknowns.len());
+        for (u, &k) in unknowns.iter().enumerate() {
+            let (d, nb, m) = g.stencil(k);
+            entries.push((u, u, d));
+            for &(n, w) in &nb[..m] {
+                if active[n] {
+                    entries.push((u, number[n], -w));
+                }
+            }
+        }
+        let pattern = rotorlab_core::sparse::Pattern::new(
+            unknowns.len(),
+            entries.iter().map(|&(r, c, _)| (r, c)),
+        );
+        let mut values = vec![0.0; pattern.nnz()];
+        for &(r, c, v) in &entries {
+            values[pattern.slot(r, c).expect("stencil entry in its pattern")] += v;
+        }
+        let mut lu = rotorlab_core::sparse::LuSolver::<f64>::new(pattern)
+            .map_err(|e| BearingError::invalid("film", e.to_string()))?;
+        lu.factor(&values)
+            .map_err(|e| BearingError::invalid("film", e.to_string()))?;
+        Ok(Operator {
+            unknowns,
+            lu: std::sync::Mutex::new(lu),
+        })
+    }
+
+    fn solve(&self, rhs: &mut [f64]) {
+        self.lu
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .solve(rhs);
+    }
+}

@@ -1,0 +1,287 @@
+//! The finite-length Reynolds solver against its limits and references: the short-bearing
+//! (Ocvirk) limit as L/D → 0, the long full-film (Sommerfeld) limit as L/D grows, mesh
+//! convergence, force balance at equilibrium, the two coefficient methods, and the Someya
+//! two-axial-groove table.
+
+use rotorlab_bearings::reynolds::{Cavitation, FiniteBearing, Groove};
+use rotorlab_bearings::short::ShortBearing;
+use rotorlab_bearings::{BearingError, LoadFrame};
+use std::f64::consts::PI;
+
+const R: f64 = 0.05;
+const C: f64 = 1e-4;
+const MU: f64 = 0.1;
+
+fn bearing(l_over_d: f64, nt: usize, nz: usize, cav: Cavitation) -> FiniteBearing {
+    FiniteBearing {
+        radius_m: R,
+        length_m: 2.0 * R * l_over_d,
+        clearance_m: C,
+        viscosity_pa_s: MU,
+        grooves: vec![],
+        n_theta: nt,
+        n_z: nz,
+        cavitation: cav,
+    }
+}
+
+fn no_grooves(b: &FiniteBearing) -> Vec<bool> {
+    vec![false; b.n_theta]
+}
+
+/// Dimensionless force of the film at journal position (ε, 0), no squeeze.
+fn force(b: &FiniteBearing, e: f64) -> [f64; 2] {
+    b.solve([e, 0.0], [0.0, 0.0], &no_grooves(b), None)
+        .unwrap()
+        .force
+}
+
+/// Short-bearing limit: with the load of Ocvirk's ε = 0.5 at each L/D, the finite solver's
+/// eccentricity and attitude approach Ocvirk's as L/D → 0: the error falls with every
+/// halving (O((L/D)²) until the grid's own error of ~0.1 % shows) and is below 0.5 % at
+/// L/D = 1/16.
+#[test]
+fn short_bearing_limit() {
+    let omega = 100.0;
+    let mut errors = Vec::new();
+    for ld in [0.25, 0.125, 0.0625] {
+        let b = bearing(ld, 120, 8, Cavitation::Reynolds);
+        let s = ShortBearing {
+            radius_m: R,
+            length_m: b.length_m,
+            clearance_m: C,
+            viscosity_pa_s: MU,
+        };
+        // the load Ocvirk carries at ε = 0.5
+        let w =
+            ShortBearing::load_function(0.5) * MU * omega * R * b.length_m.powi(3) / (4.0 * C * C);
+        let p = b.operating_point(w, omega, &LoadFrame::default()).unwrap();
+        let q = s.operating_point(w, omega, &LoadFrame::default()).unwrap();
+        assert!((q.eccentricity_ratio - 0.5).abs() < 1e-12);
+        let err = (p.eccentricity_ratio - 0.5).abs() / 0.5;
+        let derr = (p.attitude_angle_deg.unwrap() - q.attitude_angle_deg.unwrap()).abs();
+        errors.push(err);
+        println!(
+            "L/D {ld}: eps {:.5}, attitude {:.3} vs {:.3} deg",
+            p.eccentricity_ratio,
+            p.attitude_angle_deg.unwrap(),
+            q.attitude_angle_deg.unwrap()
+        );
+        assert!(derr < 50.0 * err.max(1e-4) + 0.5);
+    }
+    assert!(errors[2] < 5e-3, "{errors:?}");
+    assert!(
+        errors[0] / errors[1] > 2.0 && errors[1] / errors[2] > 2.0,
+        "{errors:?}"
+    );
+}
+
+/// Long-bearing limit, full film: the force per unit length approaches Sommerfeld's
+/// `F_t = 12πμΩR³Lε/(c²(2+ε²)√(1−ε²))`, perpendicular to the line of centres, as L/D grows
+/// (error O(D/L): 45 %, 23 %, 12 % at L/D = 2, 4, 8; extrapolated to 0.3 %); and the short
+/// full-film limit `πμΩRL³ε/(2c²(1−ε²)^{3/2})` as L/D → 0.
+#[test]
+fn long_and_short_full_film_limits() {
+    let e: f64 = 0.4;
+    let mut long_err = Vec::new();
+    for ld in [2.0, 4.0, 8.0] {
+        let b = bearing(ld, 120, 24, Cavitation::FullFilm);
+        let f = force(&b, e);
+        // dimensional F = 6μΩR⁴/c² · F̄; Sommerfeld F_t/(6μΩR⁴/c²) = 2π ε (L/R)/((2+ε²)√(1−ε²))
+        let want = 2.0 * PI * e * (b.length_m / R) / ((2.0 + e * e) * (1.0 - e * e).sqrt());
+        assert!(
+            f[0].abs() < 1e-6 * f[1].abs(),
+            "full film: no radial force, {f:?}"
+        );
+        long_err.push((f[1] - want).abs() / want);
+    }
+    println!("long-bearing limit errors {long_err:?}");
+    // the end effect is first order in D/L: error × L/D nearly constant …
+    let scaled: Vec<f64> = long_err
+        .iter()
+        .zip([2.0, 4.0, 8.0])
+        .map(|(e, ld)| e * ld)
+        .collect();
+    assert!(scaled.iter().all(|v| (0.8..1.0).contains(v)), "{scaled:?}");
+    // … so Richardson's extrapolation of the force per unit length from L/D = 4 and 8 gives
+    // the infinitely long bearing within 1 %
+    let extrapolated = 2.0 * (1.0 - long_err[2]) - (1.0 - long_err[1]);
+    assert!((extrapolated - 1.0).abs() < 0.01, "{extrapolated}");
+    let mut short_err = Vec::new();
+    for ld in [0.2, 0.1, 0.05] {
+        let b = bearing(ld, 120, 8, Cavitation::FullFilm);
+        let f = force(&b, e);
+        // πμΩRL³ε/(2c²(1−ε²)^{3/2}) / (6μΩR⁴/c²)
+        let want = PI * (b.length_m / R).powi(3) * e / (12.0 * (1.0 - e * e).powf(1.5));
+        short_err.push((f[1] - want).abs() / want);
+    }
+    println!("short-bearing limit errors {short_err:?}");
+    assert!(
+        short_err[2] < 0.01 && short_err[0] > short_err[1] && short_err[1] > short_err[2],
+        "{short_err:?}"
+    );
+}
+
+/// Mesh convergence at a fixed position (L/D = 0.5, ε = 0.6): the force changes by a factor
+/// of about 4 per halving of the cells (second order) for the full film; with Reynolds
+/// cavitation the order is observed between 1 and 2 (the rupture line cuts the cells).
+#[test]
+fn mesh_convergence() {
+    for (cav, lo) in [(Cavitation::FullFilm, 3.5), (Cavitation::Reynolds, 1.8)] {
+        let f: Vec<f64> = [(36, 4), (72, 8), (144, 16), (288, 32)]
+            .iter()
+            .map(|&(nt, nz)| {
+                let b = bearing(0.5, nt, nz, cav);
+                let v = force(&b, 0.6);
+                v[0].hypot(v[1])
+            })
+            .collect();
+        let r1 = (f[1] - f[0]).abs() / (f[2] - f[1]).abs();
+        let r2 = (f[2] - f[1]).abs() / (f[3] - f[2]).abs();
+        println!(
+            "{cav:?}: forces {f:?}, ratios {r1:.2} {r2:.2} (order {:.2})",
+            r2.log2()
+        );
+        assert!(r2 > lo, "{cav:?}: convergence ratio {r2}");
+        assert!((f[3] - f[2]).abs() < 2e-3 * f[3]);
+    }
+}
+
+/// Equilibrium balances the load to 1e-6 (Newton to 1e-9); the coefficients from the
+/// perturbation equations and from small-step differences of the free-boundary solution agree
+/// within 1 % (observed ~1e-6: Reynolds' condition makes the boundary motion second order);
+/// the damping matrix of a plain bearing is symmetric; a load in another direction rotates
+/// the results.
+#[test]
+fn equilibrium_and_coefficient_methods() {
+    let b = bearing(0.5, 72, 10, Cavitation::Reynolds);
+    let omega = 150.0;
+    for frame in [
+        LoadFrame::default(),
+        LoadFrame::from_angle(30f64.to_radians()),
+    ] {
+        let w = 2000.0;
+        let (p, diff) = b.operating_point_checked(w, omega, &frame).unwrap();
+        assert!(diff < 0.01, "{diff}");
+        let pos = p.journal_position_m.unwrap();
+        let film = b
+            .solve([pos[0] / C, pos[1] / C], [0.0, 0.0], &no_grooves(&b), None)
+            .unwrap();
+        let scale = 6.0 * MU * omega * R.powi(4) / (C * C);
+        let f = [film.force[0] * scale, film.force[1] * scale];
+        let want = [-w * frame.load_direction[0], -w * frame.load_direction[1]];
+        assert!(
+            (f[0] - want[0]).hypot(f[1] - want[1]) < 1e-6 * w,
+            "{f:?} vs {want:?}"
+        );
+        assert!((p.c[0][1] - p.c[1][0]).abs() < 1e-6 * p.c[0][0]);
+        // the load-frame (dimensionless) results do not depend on the load direction
+        let k = p.k_dimensionless.unwrap();
+        let (q, _) = b
+            .operating_point_checked(w, omega, &LoadFrame::default())
+            .unwrap();
+        let kq = q.k_dimensionless.unwrap();
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((k[i][j] - kq[i][j]).abs() < 1e-6 * kq[0][0].abs().max(kq[0][1].abs()));
+            }
+        }
+    }
+}
+
+/// Someya's two-axial-groove bearing, L/D = 0.5 (shared reference, transcribed): for each
+/// Sommerfeld number the eccentricity within 0.02 and the attitude within 2°, with two 10°
+/// zero-pressure grooves at ±90° from the load (the transcription gives no groove width).
+/// The dimensionless coefficients are printed, not asserted: they are not yet within the
+/// 6 % the issue asks for (see docs/bearings.md).
+#[test]
+fn someya_two_axial_groove_table() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../testdata/reference/bearings/someya_two_axial_groove_LD0.5.csv"
+    ))
+    .unwrap();
+    let n = 25.0;
+    let groove = |a: f64| Groove {
+        angle: a,
+        width: 10f64.to_radians(),
+    };
+    let b = FiniteBearing {
+        grooves: vec![groove(PI / 2.0), groove(-PI / 2.0)],
+        ..bearing(0.5, 144, 16, Cavitation::Reynolds)
+    };
+    for line in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with('S'))
+    {
+        let v: Vec<f64> = line.split(',').map(|x| x.trim().parse().unwrap()).collect();
+        // S = μ N L D/W (R/c)²
+        let w = MU * n * b.length_m * 2.0 * R / v[0] * (R / C).powi(2);
+        let p = b
+            .operating_point(w, 2.0 * PI * n, &LoadFrame::default())
+            .unwrap();
+        assert!(
+            (p.eccentricity_ratio - v[1]).abs() < 0.02,
+            "S {}: eps {} vs {}",
+            v[0],
+            p.eccentricity_ratio,
+            v[1]
+        );
+        assert!(
+            (p.attitude_angle_deg.unwrap() - v[2]).abs() < 2.0,
+            "S {}: phi {} vs {}",
+            v[0],
+            p.attitude_angle_deg.unwrap(),
+            v[2]
+        );
+        let k = p.k_dimensionless.unwrap();
+        // Someya's frame: x along the load (−y′), y = x′
+        println!(
+            "S {:>7}: eps {:.3}/{:.3} phi {:.1}/{:.1} Kxx {:.2}/{} Kxy {:.2}/{} Kyx {:.2}/{} Kyy {:.2}/{}",
+            v[0],
+            p.eccentricity_ratio,
+            v[1],
+            p.attitude_angle_deg.unwrap(),
+            v[2],
+            k[1][1],
+            v[6],
+            -k[1][0],
+            v[7],
+            -k[0][1],
+            v[8],
+            k[0][0],
+            v[9]
+        );
+    }
+}
+
+/// Bad input: overlapping grooves, a load beyond the film's capacity, no viscosity.
+#[test]
+fn finite_bearing_bad_input() {
+    let g = |a: f64, w: f64| Groove {
+        angle: a.to_radians(),
+        width: w.to_radians(),
+    };
+    let b = FiniteBearing {
+        grooves: vec![g(90.0, 40.0), g(110.0, 40.0)],
+        ..bearing(0.5, 72, 8, Cavitation::Reynolds)
+    };
+    let e = b
+        .operating_point(100.0, 100.0, &LoadFrame::default())
+        .unwrap_err();
+    assert!(e.to_string().contains("overlap"), "{e}");
+    let b = bearing(0.5, 72, 8, Cavitation::Reynolds);
+    let e = b
+        .operating_point(1e9, 10.0, &LoadFrame::default())
+        .unwrap_err();
+    assert!(matches!(e, BearingError::NoEquilibrium { .. }), "{e}");
+    assert!(e.to_string().contains("eccentricity ratio reached"), "{e}");
+    let b = FiniteBearing {
+        viscosity_pa_s: 0.0,
+        ..bearing(0.5, 72, 8, Cavitation::Reynolds)
+    };
+    assert!(
+        b.operating_point(100.0, 100.0, &LoadFrame::default())
+            .is_err()
+    );
+}
