@@ -148,6 +148,13 @@ pub struct OperatingPoint {
     pub min_film_m: f64,
     /// peak film pressure, Pa
     pub max_pressure_pa: Option<f64>,
+    /// side leakage through both ends, m³/s (the flow the supply must make up)
+    pub flow_m3_s: Option<f64>,
+    /// viscous friction torque on the journal, N·m (the cavitated region shears a full film:
+    /// an upper bound there)
+    pub friction_torque_n_m: Option<f64>,
+    /// friction power = torque × speed, W
+    pub friction_power_w: Option<f64>,
     /// journal centre relative to the bearing centre, rotor frame, m (`null` for a damper)
     pub journal_position_m: Option<[f64; 2]>,
     /// stiffness [[kxx, kxy], [kyx, kyy]], N/m, rotor frame (JSON `K`)

@@ -75,6 +75,10 @@ pub struct Film {
     pub force: [f64; 2],
     /// linear solves used (active-set iterations)
     pub sweeps: usize,
+    /// dimensionless side flow through both ends, `−2 ∫ H³ ∂P/∂ζ dθ` at the end
+    pub end_flow: f64,
+    /// dimensionless friction torque `∫∫ (1/H + 3H ∂P/∂θ) dθ dζ` over the whole length
+    pub friction: f64,
     /// the factorised operator on the final pressurised set (reused by the perturbation
     /// equations, which have the same operator)
     operator: Option<std::sync::Arc<Operator>>,
@@ -232,10 +236,13 @@ impl FiniteBearing {
                 p[k] = rhs[u];
             }
             if self.cavitation == Cavitation::FullFilm {
+                let (end_flow, friction) = g.flow_and_friction(&p, self.zeta_half());
                 return Ok(Film {
                     force: self.integrate(&p),
                     p,
                     sweeps: 1,
+                    end_flow,
+                    friction,
                     operator: Some(op),
                 });
             }
@@ -255,10 +262,13 @@ impl FiniteBearing {
                 changed |= next[k] != active[k];
             }
             if !changed {
+                let (end_flow, friction) = g.flow_and_friction(&p, self.zeta_half());
                 return Ok(Film {
                     force: self.integrate(&p),
                     p,
                     sweeps: it + 1,
+                    end_flow,
+                    friction,
                     operator: Some(op),
                 });
             }
@@ -571,6 +581,10 @@ impl FiniteBearing {
             sommerfeld: Some(mu * n_rev * self.length_m * 2.0 * r / load_n * (r / c).powi(2)),
             min_film_m: c * (1.0 - e),
             max_pressure_pa: Some(pmax),
+            // Q = c Ω R² / 2 · (dimensionless flow), T = μ Ω R⁴ / c · (dimensionless torque)
+            flow_m3_s: Some(c * omega * r * r / 2.0 * film.end_flow),
+            friction_torque_n_m: Some(mu * omega * r.powi(4) / c * film.friction),
+            friction_power_w: Some(mu * omega * omega * r.powi(4) / c * film.friction),
             journal_position_m: Some([pos[0] * c, pos[1] * c]),
             k,
             c: cc,
@@ -641,6 +655,36 @@ impl Grid {
             m += 1;
         }
         (w + e + 2.0 * zc, nb, m)
+    }
+
+    /// Side flow through both ends and the friction torque, dimensionless: `−H³ ∂P/∂ζ` at the
+    /// end (second-order one-sided difference) summed round the circumference (both ends),
+    /// and `∫∫ (1/H + 3H ∂P/∂θ)` (Couette shear everywhere, Poiseuille where pressurised).
+    fn flow_and_friction(&self, p: &[f64], zeta_half: f64) -> (f64, f64) {
+        let (nt, nz) = (self.nt, self.nz);
+        let dz = zeta_half / nz as f64;
+        let mut flow = 0.0;
+        for i in 0..nt {
+            // −∂P/∂ζ at the end, second order one-sided (P = 0 at the end)
+            let a = p[(nz - 1) * nt + i];
+            let b = if nz >= 2 { p[(nz - 2) * nt + i] } else { 0.0 };
+            let grad = if nz >= 2 {
+                (4.0 * a - b) / (2.0 * dz)
+            } else {
+                a / dz
+            };
+            flow += self.h3n[i] * grad * self.dth;
+        }
+        let mut fr = 0.0;
+        for j in 0..=nz {
+            let wz = if j == 0 || j == nz { 0.5 } else { 1.0 } * dz * 2.0;
+            for i in 0..nt {
+                let (im, ip) = ((i + nt - 1) % nt, (i + 1) % nt);
+                let dp = (p[j * nt + ip] - p[j * nt + im]) / (2.0 * self.dth);
+                fr += (1.0 / self.hn[i] + 3.0 * self.hn[i] * dp) * wz * self.dth;
+            }
+        }
+        (2.0 * flow, fr)
     }
 
     /// `(A P)_k − b_k` of a node: the complementarity residual (≥ 0 where cavitated).

@@ -186,6 +186,11 @@ impl ShortBearing {
         let pos_load = [c * e * phi.sin(), -c * e * phi.cos()];
         let n_rev = omega / (2.0 * PI);
         let d = 2.0 * self.radius_m;
+        // friction torque: Couette shear over the whole circumference (full film assumed in the
+        // cavitated half, an upper bound) plus the pressure term e W sin φ / 2
+        let torque = 2.0 * PI * self.viscosity_pa_s * omega * self.radius_m.powi(3) * self.length_m
+            / (c * rs)
+            + 0.5 * c * e * w * phi.sin();
         OperatingPoint {
             speed_rpm: omega * 30.0 / PI,
             speed_rad_s: omega,
@@ -197,6 +202,10 @@ impl ShortBearing {
             ),
             min_film_m: c * (1.0 - e),
             max_pressure_pa: Some(self.max_pressure(e, omega)),
+            // side flow of the half film: ε c Ω R L (both ends)
+            flow_m3_s: Some(e * c * omega * self.radius_m * self.length_m),
+            friction_torque_n_m: Some(torque),
+            friction_power_w: Some(torque * omega),
             journal_position_m: Some(frame.to_rotor(pos_load)),
             k: mat_rotate(&k_load, frame),
             c: mat_rotate(&c_load, frame),

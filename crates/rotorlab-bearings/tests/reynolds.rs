@@ -285,3 +285,40 @@ fn finite_bearing_bad_input() {
             .is_err()
     );
 }
+
+/// Friction and flow: with a negligible load the torque is Petroff's 2πμΩR³L/c (1e-3); at a
+/// loaded point it equals the Couette integral 2πμΩR³L/(c√(1−ε²)) plus the pressure term
+/// e·W·sin φ/2 (= ½ e × F, by parts) to 1e-3; the side flow tends to the short bearing's
+/// ε c Ω R L as L/D → 0 (2 % allowed at L/D = 1/16, where Swift–Stieber and Gümbel films
+/// still differ slightly; observed 0.24 %).
+#[test]
+fn friction_and_side_flow() {
+    let omega = 200.0;
+    let b = bearing(0.5, 144, 16, Cavitation::Reynolds);
+    let petroff = 2.0 * PI * MU * omega * R.powi(3) * b.length_m / C;
+    let p = b
+        .operating_point(1e-3, omega, &LoadFrame::default())
+        .unwrap();
+    assert!((p.friction_torque_n_m.unwrap() - petroff).abs() < 1e-3 * petroff);
+    assert!((p.friction_power_w.unwrap() - petroff * omega).abs() < 1e-3 * petroff * omega);
+    let w = 3000.0;
+    let p = b.operating_point(w, omega, &LoadFrame::default()).unwrap();
+    let e = p.eccentricity_ratio;
+    let phi = p.attitude_angle_deg.unwrap().to_radians();
+    let want = petroff / (1.0 - e * e).sqrt() + 0.5 * C * e * w * phi.sin();
+    let t = p.friction_torque_n_m.unwrap();
+    assert!((t - want).abs() < 1e-3 * want, "{t} vs {want}");
+    let sb = bearing(0.0625, 240, 8, Cavitation::Reynolds);
+    let s = ShortBearing {
+        radius_m: R,
+        length_m: sb.length_m,
+        clearance_m: C,
+        viscosity_pa_s: MU,
+    };
+    let w = ShortBearing::load_function(0.5) * MU * omega * R * sb.length_m.powi(3) / (4.0 * C * C);
+    let p = sb.operating_point(w, omega, &LoadFrame::default()).unwrap();
+    let q = s.operating_point(w, omega, &LoadFrame::default()).unwrap();
+    let (qf, qs) = (p.flow_m3_s.unwrap(), q.flow_m3_s.unwrap());
+    println!("side flow {qf:.4e} vs short {qs:.4e} m^3/s");
+    assert!((qf - qs).abs() < 0.02 * qs, "{qf} vs {qs}");
+}

@@ -91,6 +91,25 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
             p.c[1][1] / 1e3
         );
     }
+    if pts
+        .iter()
+        .any(|p| p.flow_m3_s.is_some() || p.max_pressure_pa.is_some())
+    {
+        println!(
+            "{:>9}  {:>12}  {:>14}  {:>14}  {:>14}",
+            "rpm", "p max (MPa)", "flow (L/min)", "torque (N*m)", "friction (W)"
+        );
+        for p in pts {
+            println!(
+                "{:>9.1}  {:>12}  {:>14}  {:>14}  {:>14}",
+                p.speed_rpm,
+                opt(p.max_pressure_pa.map(|v| v / 1e6), 4),
+                opt(p.flow_m3_s.map(|v| v * 6e4), 4),
+                opt(p.friction_torque_n_m, 4),
+                opt(p.friction_power_w, 2)
+            );
+        }
+    }
     if pts.iter().any(|p| p.k_dimensionless.is_some()) {
         println!("dimensionless ({FRAME_NOTE}):");
         println!(
