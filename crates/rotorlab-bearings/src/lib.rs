@@ -200,3 +200,20 @@ pub fn coefficient_table(
     CoefficientTable::new(name, speeds, &rows, method, Extrapolation::Hold)
         .map_err(|e| BearingError::invalid(name, e.to_string()))
 }
+
+/// The coefficient table of a bearing definition file for a rotor model: the operating points
+/// at `speeds` (rad/s) under `load_n` (N) acting at `load_angle` (rad from +x towards +y).
+/// This is the calculator `rotorlab::load_model` and the CLI pass to the lateral crate for
+/// `[[bearings]] bearing = { file = … }`.
+pub fn table_for_rotor(
+    path: &std::path::Path,
+    load_n: f64,
+    load_angle: f64,
+    speeds: &[f64],
+) -> Result<CoefficientTable, BearingError> {
+    let def = file::load(path)?;
+    let frame = LoadFrame::from_angle(load_angle);
+    let load = def.needs_load().then_some(load_n);
+    let pts = def.operating_points(speeds, load, &frame)?;
+    coefficient_table(def.name(), &pts)
+}

@@ -130,9 +130,13 @@ pub fn opt(v: Option<f64>, prec: usize) -> String {
     }
 }
 
-/// Model loading with the model's own warnings printed.
+/// Model loading with the model's own warnings printed; bearings given by a calculator
+/// definition file are computed here (`rotorlab-bearings`).
 pub fn load(ctx: &Context, path: &Path) -> Result<rotorlab_lateral::RotorModel, Failure> {
-    let m = rotorlab_lateral::load_model(path)?;
+    let mut m = rotorlab_lateral::load_model(path)?;
+    rotorlab_lateral::bearing_files::resolve(&mut m, &|p, w, a, s| {
+        rotorlab_bearings::table_for_rotor(p, w, a, s).map_err(|e| e.to_string())
+    })?;
     ctx.warn(&m.warnings);
     Ok(m)
 }

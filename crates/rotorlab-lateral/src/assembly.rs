@@ -141,6 +141,15 @@ pub fn circulatory(p: &crate::elements::shaft::Planar) -> [f64; 64] {
 impl Assembly {
     /// Assemble a model. Errors: modal damping that cannot be built (e.g. a massless rotor).
     pub fn new(model: &RotorModel) -> Result<Self, LateralError> {
+        if let Some(bf) = model.bearing_files.first() {
+            return Err(LateralError::invalid(
+                &bf.field,
+                format!(
+                    "the coefficients come from the bearing file {}, which has not been computed: load the model with rotorlab::load_model (or the rotorlab command), which runs the bearing calculator",
+                    bf.file.display()
+                ),
+            ));
+        }
         let ndof = model.ndof();
         let n_shaft_dofs = 4 * model.n_shaft_nodes();
         // --- pattern: union of every element's entries

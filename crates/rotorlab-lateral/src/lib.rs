@@ -18,6 +18,7 @@
 
 pub mod analysis;
 pub mod assembly;
+pub mod bearing_files;
 pub mod elements;
 pub mod error;
 pub mod material;

@@ -168,6 +168,21 @@ pub struct Design {
     pub clearances: Vec<Clearance>,
 }
 
+/// A bearing whose coefficients come from a bearing calculator definition file.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BearingFile {
+    /// index into `RotorModel::connections`
+    pub connection: usize,
+    /// field path for messages, e.g. `model.toml: bearings[0].bearing`
+    pub field: String,
+    /// the definition file (resolved against the model file's folder)
+    pub file: std::path::PathBuf,
+    /// static load, N (`None`: from a rigid-support static analysis)
+    pub load_n: Option<f64>,
+    /// table speeds, rad/s (`None`: the model's `[analysis] speeds`)
+    pub speeds: Option<Vec<f64>>,
+}
+
 /// A lateral rotor–bearing–support model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RotorModel {
@@ -192,6 +207,10 @@ pub struct RotorModel {
     /// design data: operating speeds, stages and close clearances (for design checks such as
     /// the API 617 analysis)
     pub design: Design,
+    /// bearings whose coefficients come from a calculator definition file; until
+    /// [`RotorModel::resolve_bearing_files`] has filled them in they have zero coefficients
+    /// and analyses refuse the model
+    pub bearing_files: Vec<BearingFile>,
     /// notes from reading the model (e.g. how a ROSS feature was mapped)
     pub warnings: Vec<rotorlab_core::Warning>,
 }

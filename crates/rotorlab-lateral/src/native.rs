@@ -7,8 +7,8 @@ use crate::elements::shaft::{Beam, Formulation, Layer, MassModel, ShaftElement, 
 use crate::error::LateralError;
 use crate::material::{self, Material};
 use crate::model::{
-    AnalysisDefaults, Clearance, Connection, ConnectionKind, Design, Disk, ExtraNode, Machine,
-    PointMass, RotorDamping, RotorModel, Stage,
+    AnalysisDefaults, BearingFile, Clearance, Connection, ConnectionKind, Design, Disk, ExtraNode,
+    Machine, PointMass, RotorDamping, RotorModel, Stage,
 };
 use rotorlab_core::coeff::{COEFF_NAMES, CoefficientModel, CoefficientTable, Coefficients};
 use rotorlab_core::interp::{Extrapolation, Method as Interp};
@@ -524,7 +524,27 @@ with_coefficients! {
         /// speed-dependent coefficients
         #[serde(skip_serializing_if = "Option::is_none")]
         pub table: Option<RawTable>,
+        /// coefficients from a bearing calculator definition file
+        #[serde(skip_serializing_if = "Option::is_none")]
+        pub bearing: Option<RawBearingFile>,
     }
+}
+
+/// `bearing = { file = "brg.toml", load = "2 kN", speeds = "…" }` in a `[[bearings]]` entry:
+/// the coefficients come from the bearing calculator at the given speeds (default: the
+/// model's `[analysis] speeds`) and static load (default: this bearing's reaction from a
+/// rigid-support static analysis of the rotor under gravity).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBearingFile {
+    /// definition file, relative to the model file
+    pub file: String,
+    /// static load on the bearing (magnitude; direction from the static analysis, or −y)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub load: Option<Value>,
+    /// speeds of the table
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speeds: Option<SpeedsSpec>,
 }
 
 with_coefficients! {
@@ -1544,6 +1564,7 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
     };
     let mut point_masses = Vec::new();
     let mut connections = Vec::new();
+    let mut bearing_files: Vec<BearingFile> = Vec::new();
     for (i, s) in raw.supports.iter().enumerate() {
         let f = format!("supports[{i}]");
         let (mx, my) = masses(&ctx, &s.mass, &s.mx, &s.my, &f)?;
@@ -1606,8 +1627,72 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
                 .name
                 .clone()
                 .unwrap_or_else(|| format!("{} {i}", &key[..key.len() - 1]));
+            let coefficients = match (&b.bearing, kind) {
+                (Some(bf), ConnectionKind::Bearing) => {
+                    let c = b.coefficients();
+                    let any = [
+                        &c.k, &c.c, &c.kxx, &c.kxy, &c.kyx, &c.kyy, &c.cxx, &c.cxy, &c.cyx, &c.cyy,
+                        &c.mxx, &c.mxy, &c.myx, &c.myy,
+                    ]
+                    .iter()
+                    .any(|v| v.is_some());
+                    if any || b.table.is_some() {
+                        return Err(ctx.err(
+                            &format!("{f}.bearing"),
+                            "a bearing file gives the coefficients; remove the coefficients or [table] of this bearing",
+                        ));
+                    }
+                    let dir = std::path::Path::new(file)
+                        .parent()
+                        .unwrap_or(std::path::Path::new(""));
+                    let speeds = match &bf.speeds {
+                        None => None,
+                        Some(SpeedsSpec::Text(t)) => {
+                            Some(parse_list(t, Quantity::AngularSpeed).map_err(|e| {
+                                ctx.err(&format!("{f}.bearing.speeds"), e.to_string())
+                            })?)
+                        }
+                        Some(SpeedsSpec::List(v)) => Some(
+                            v.iter()
+                                .enumerate()
+                                .map(|(k, x)| {
+                                    ctx.si(
+                                        x,
+                                        Quantity::AngularSpeed,
+                                        &format!("{f}.bearing.speeds[{k}]"),
+                                    )
+                                })
+                                .collect::<Result<_, _>>()?,
+                        ),
+                    };
+                    let load_n = match &bf.load {
+                        Some(v) => Some(ctx.positive(
+                            ctx.si(v, Quantity::Force, &format!("{f}.bearing.load"))?,
+                            &format!("{f}.bearing.load"),
+                            "bearing load",
+                        )?),
+                        None => None,
+                    };
+                    bearing_files.push(BearingFile {
+                        connection: connections.len(),
+                        field: format!("{file}: {f}.bearing"),
+                        file: dir.join(&bf.file),
+                        load_n,
+                        speeds,
+                    });
+                    // placeholder until the calculator fills it in (rotorlab::load_model)
+                    CoefficientModel::Constant(Coefficients::default())
+                }
+                (Some(_), _) => {
+                    return Err(ctx.err(
+                        &format!("{f}.bearing"),
+                        "a bearing calculator file applies to [[bearings]] only",
+                    ));
+                }
+                (None, _) => coefficient_model(&ctx, &b.coefficients(), &b.table, &name, &f)?,
+            };
             connections.push(Connection {
-                coefficients: coefficient_model(&ctx, &b.coefficients(), &b.table, &name, &f)?,
+                coefficients,
                 name,
                 kind,
                 node,
@@ -1730,6 +1815,7 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         damping,
         analysis,
         design,
+        bearing_files,
         warnings: Vec::new(),
     })
 }

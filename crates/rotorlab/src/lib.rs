@@ -14,3 +14,15 @@ pub use rotorlab_core as core;
 pub use rotorlab_lateral as lateral;
 pub use rotorlab_report as report;
 pub use rotorlab_standards as standards;
+
+/// Read a rotor model file and compute the coefficients of its bearings that are given by a
+/// bearing calculator definition file (`[[bearings]] bearing = { file = "brg.toml" }`).
+pub fn load_model(
+    path: &std::path::Path,
+) -> Result<rotorlab_lateral::RotorModel, rotorlab_lateral::LateralError> {
+    let mut m = rotorlab_lateral::load_model(path)?;
+    rotorlab_lateral::bearing_files::resolve(&mut m, &|p, w, a, s| {
+        rotorlab_bearings::table_for_rotor(p, w, a, s).map_err(|e| e.to_string())
+    })?;
+    Ok(m)
+}

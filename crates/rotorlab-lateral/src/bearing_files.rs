@@ -1,0 +1,105 @@
+//! Bearings whose coefficients come from a bearing calculator definition file
+//! (`[[bearings]] bearing = { file = "brg.toml" }`).
+//!
+//! The lateral crate does not depend on the calculators (they depend only on the core
+//! crate's coefficient table, DESIGN.md): the caller passes the calculator as a function, as
+//! `rotorlab::load_model` and the CLI do with `rotorlab-bearings`. The journal load, when the
+//! entry gives none, is this bearing's reaction in a static analysis of the rotor on rigid
+//! supports under gravity (−y), which does not need the bearing coefficients.
+
+use crate::analysis::statics::{StaticOptions, Supports, static_analysis};
+use crate::error::LateralError;
+use crate::model::RotorModel;
+use rotorlab_core::coeff::{CoefficientModel, CoefficientTable};
+
+/// A bearing calculator: definition file, load (N), load direction (rad from +x towards +y)
+/// and speeds (rad/s) → coefficient table; errors as text.
+pub type Calculator<'a> =
+    dyn Fn(&std::path::Path, f64, f64, &[f64]) -> Result<CoefficientTable, String> + 'a;
+
+/// Fill in the coefficients of every bearing-file bearing of `model` with `calc`.
+pub fn resolve(model: &mut RotorModel, calc: &Calculator) -> Result<(), LateralError> {
+    if model.bearing_files.is_empty() {
+        return Ok(());
+    }
+    let needs_load = model.bearing_files.iter().any(|b| b.load_n.is_none());
+    let reactions = if needs_load {
+        // the coefficients do not enter a rigid-support static analysis
+        let mut probe = model.clone();
+        probe.bearing_files.clear();
+        let r = static_analysis(
+            &probe,
+            &StaticOptions {
+                supports: Supports::Rigid,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| {
+            LateralError::invalid(
+                "bearing files",
+                format!("the journal loads for the bearing files need a static analysis on rigid supports, which failed: {e}; give `load` in each bearing entry"),
+            )
+        })?;
+        Some(r)
+    } else {
+        None
+    };
+    let files = std::mem::take(&mut model.bearing_files);
+    for bf in &files {
+        let conn = &model.connections[bf.connection];
+        let speeds = match (&bf.speeds, &model.analysis.speeds) {
+            (Some(s), _) | (None, Some(s)) => s.clone(),
+            (None, None) => {
+                return Err(LateralError::invalid(
+                    &bf.field,
+                    "give the table speeds (speeds = \"1000rpm..12000rpm:23\") or [analysis] speeds",
+                ));
+            }
+        };
+        let (load, angle) = match (bf.load_n, &reactions) {
+            (Some(w), _) => (w, -std::f64::consts::FRAC_PI_2),
+            (None, Some(r)) => {
+                let b = r
+                    .bearings
+                    .iter()
+                    .find(|b| b.name == conn.name && b.node == conn.node)
+                    .ok_or_else(|| {
+                        LateralError::invalid(&bf.field, "no static reaction for this bearing")
+                    })?;
+                if b.load_n <= 0.0 {
+                    return Err(LateralError::invalid(
+                        &bf.field,
+                        "the static analysis puts no load on this bearing; give `load`",
+                    ));
+                }
+                (b.load_n, b.load_angle_deg.to_radians())
+            }
+            (None, None) => unreachable!("reactions computed when a load is missing"),
+        };
+        // a table needs increasing speeds > 0 for a hydrodynamic bearing
+        if let Some(s) = speeds.iter().find(|s| **s <= 0.0) {
+            return Err(LateralError::invalid(
+                &bf.field,
+                format!("speed {s} rad/s: a bearing calculator needs speeds > 0"),
+            ));
+        }
+        let table = calc(&bf.file, load, angle, &speeds)
+            .map_err(|e| LateralError::invalid(&bf.field, format!("{}: {e}", bf.file.display())))?;
+        model.connections[bf.connection].coefficients = CoefficientModel::Table(table);
+        model.warnings.push(rotorlab_core::Warning::new(
+            "bearing_file",
+            format!(
+                "'{}': coefficients from {} at {} speeds, load {load:.1} N at {:.1} deg",
+                conn_name(model, bf.connection),
+                bf.file.display(),
+                speeds.len(),
+                angle.to_degrees()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn conn_name(model: &RotorModel, i: usize) -> String {
+    model.connections[i].name.clone()
+}
