@@ -25,6 +25,7 @@ fn main() {
         n_theta: 60,
         n_z: 10,
         cavitation: Cavitation::Reynolds,
+        lobes: None,
     };
     let omega = 3000.0 * std::f64::consts::PI / 30.0;
     let frame = LoadFrame::default();

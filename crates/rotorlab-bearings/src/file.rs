@@ -1,7 +1,7 @@
 //! Bearing definition files (TOML, or JSON with the same keys): values with units as in the
 //! rotor model files. Documented in docs/bearings.md.
 
-use crate::reynolds::{Cavitation, FiniteBearing, Groove};
+use crate::reynolds::{Cavitation, FiniteBearing, Groove, Lobes};
 use crate::sfd::{Film, SfdModel, SqueezeFilmDamper};
 use crate::short::ShortBearing;
 use crate::{BearingError, LoadFrame, OperatingPoint};
@@ -26,6 +26,16 @@ struct Raw {
     grooves: Option<Vec<RawGroove>>,
     grid: Option<[usize; 2]>,
     cavitation: Option<String>,
+    lobes: Option<RawLobes>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLobes {
+    count: usize,
+    preload: f64,
+    offset: Option<f64>,
+    first: Option<Value>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -183,6 +193,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
     match raw.kind.as_str() {
         "short" => {
             only(raw.grooves.is_some(), "grooves", "short")?;
+            only(raw.lobes.is_some(), "lobes", "short")?;
             only(raw.grid.is_some(), "grid", "short")?;
             only(raw.cavitation.is_some(), "cavitation", "short")?;
             only(raw.model.is_some(), "model", "short")?;
@@ -237,7 +248,21 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
                     ));
                 }
             };
+            let lobes = match &raw.lobes {
+                None => None,
+                Some(l) => Some(Lobes {
+                    count: l.count,
+                    preload: l.preload,
+                    offset: l.offset.unwrap_or(0.5),
+                    // default: the first lobe centred on the load line
+                    first: match &l.first {
+                        Some(v) => si(v, Quantity::Angle, "lobes.first")?,
+                        None => -std::f64::consts::PI / l.count.max(1) as f64,
+                    },
+                }),
+            };
             let bearing = FiniteBearing {
+                lobes,
                 radius_m: radius,
                 length_m: length,
                 clearance_m: clearance,
@@ -252,6 +277,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
         }
         "sfd" => {
             only(raw.grooves.is_some(), "grooves", "sfd")?;
+            only(raw.lobes.is_some(), "lobes", "sfd")?;
             only(raw.grid.is_some(), "grid", "sfd")?;
             only(raw.cavitation.is_some(), "cavitation", "sfd")?;
             let model = match raw.model.as_deref() {

@@ -59,6 +59,39 @@ pub struct FiniteBearing {
     pub n_z: usize,
     /// cavitation model
     pub cavitation: Cavitation,
+    /// lobed (preloaded) bore: elliptical, offset halves, multi-lobe; `None` for a circular bore
+    pub lobes: Option<Lobes>,
+}
+
+/// A bore of `count` equal lobes (arcs). Lobe k spans `[first + k·2π/count, first +
+/// (k+1)·2π/count)` (angles from the load direction in the direction of rotation); its
+/// centre of curvature lies `preload·c` from the bearing centre, opposite the point at
+/// `offset` (0–1) along the arc, where the clearance is smallest: the film is
+/// `h = c (1 − preload·cos(θ − θ_k)) − x cos θ − y sin θ` with θ_k that point and c the lobe
+/// (machined) clearance; the set bore clearance is `c (1 − preload)`. Two lobes centred on
+/// the load line with offset 0.5 are the elliptical (lemon) bore; offset ≠ 0.5 gives offset
+/// halves.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Lobes {
+    /// number of lobes (≥ 2)
+    pub count: usize,
+    /// preload m = 1 − c_bearing / c_lobe, in [0, 1)
+    pub preload: f64,
+    /// where along each lobe the clearance is smallest, fraction of the arc (0.5: the middle)
+    pub offset: f64,
+    /// start angle of the first lobe from the load direction, rad
+    pub first: f64,
+}
+
+/// Grooves and lobe geometry on the θ grid for one load direction.
+#[derive(Debug, Clone)]
+pub struct Layout {
+    /// groove (zero-pressure) nodes
+    pub mask: Vec<bool>,
+    /// dimensionless lobe clearance change −m cos(θ − θ_k) at the nodes
+    offset_n: Vec<f64>,
+    /// the same at the cell faces
+    offset_f: Vec<f64>,
 }
 
 /// A 2×2 coefficient matrix.
@@ -126,10 +159,13 @@ impl FiniteBearing {
             .collect();
         arcs.sort_by(|a, b| a.0.total_cmp(&b.0));
         for g in &arcs {
-            if !(g.1.is_finite() && g.1 > 0.0 && g.1 < PI) {
+            if !(g.1.is_finite() && g.1 > 0.0 && g.1 < 2.0 * PI - 1e-6) {
                 return Err(BearingError::invalid(
                     "grooves",
-                    format!("groove width {} deg must be in (0, 180)", g.1.to_degrees()),
+                    format!(
+                        "groove width {} deg must be in (0, 360) (a partial arc is a wide groove)",
+                        g.1.to_degrees()
+                    ),
                 ));
             }
         }
@@ -147,6 +183,30 @@ impl FiniteBearing {
                 ));
             }
         }
+        self.check_lobes()
+    }
+
+    fn check_lobes(&self) -> Result<(), BearingError> {
+        if let Some(l) = &self.lobes {
+            if l.count < 2 {
+                return Err(BearingError::invalid(
+                    "lobes.count",
+                    format!("{} lobes: a lobed bore has at least 2", l.count),
+                ));
+            }
+            if !(l.preload.is_finite() && (0.0..1.0).contains(&l.preload)) {
+                return Err(BearingError::invalid(
+                    "lobes.preload",
+                    format!("preload {} must be in [0, 1)", l.preload),
+                ));
+            }
+            if !(l.offset.is_finite() && (0.0..=1.0).contains(&l.offset) && l.first.is_finite()) {
+                return Err(BearingError::invalid(
+                    "lobes.offset",
+                    format!("offset {} must be in [0, 1]", l.offset),
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -154,30 +214,47 @@ impl FiniteBearing {
         self.length_m / (2.0 * self.radius_m)
     }
 
-    /// Node angle (θ from +x) and whether it lies in a groove, for a load direction at angle
-    /// `load_angle` (rad, from +x).
-    fn groove_mask(&self, load_angle: f64) -> Vec<bool> {
+    /// Grooves and lobe geometry on the grid for a load at `load_angle` (rad from +x).
+    pub fn layout(&self, load_angle: f64) -> Layout {
         let n = self.n_theta;
-        (0..n)
+        let dth = 2.0 * PI / n as f64;
+        let mask = (0..n)
             .map(|i| {
-                let th = 2.0 * PI * i as f64 / n as f64;
+                let th = i as f64 * dth;
                 self.grooves.iter().any(|g| {
                     let c = load_angle + g.angle;
                     let d = (th - c + PI).rem_euclid(2.0 * PI) - PI;
                     d.abs() <= 0.5 * g.width + 1e-12
                 })
             })
-            .collect()
+            .collect();
+        let lobe = |th: f64| -> f64 {
+            let Some(l) = &self.lobes else { return 0.0 };
+            let arc = 2.0 * PI / l.count as f64;
+            let rel = (th - load_angle - l.first).rem_euclid(2.0 * PI);
+            let k = ((rel / arc).floor() as usize).min(l.count - 1);
+            let centre = load_angle + l.first + (k as f64 + l.offset) * arc;
+            -l.preload * (th - centre).cos()
+        };
+        Layout {
+            mask,
+            offset_n: (0..n).map(|i| lobe(i as f64 * dth)).collect(),
+            offset_f: (0..n).map(|i| lobe((i as f64 + 0.5) * dth)).collect(),
+        }
     }
 
     /// The film thickness at the nodes and cell faces for journal position (X, Y).
-    fn grid(&self, pos: [f64; 2]) -> Result<Grid, BearingError> {
+    fn grid(&self, pos: [f64; 2], layout: &Layout) -> Result<Grid, BearingError> {
         let (nt, nz) = (self.n_theta, self.n_z);
         let dth = 2.0 * PI / nt as f64;
         let dz = self.zeta_half() / nz as f64;
         let h = |th: f64| 1.0 - pos[0] * th.cos() - pos[1] * th.sin();
-        let hn: Vec<f64> = (0..nt).map(|i| h(i as f64 * dth)).collect();
-        let hf: Vec<f64> = (0..nt).map(|i| h((i as f64 + 0.5) * dth)).collect();
+        let hn: Vec<f64> = (0..nt)
+            .map(|i| h(i as f64 * dth) + layout.offset_n[i])
+            .collect();
+        let hf: Vec<f64> = (0..nt)
+            .map(|i| h((i as f64 + 0.5) * dth) + layout.offset_f[i])
+            .collect();
         if let Some(v) = hn.iter().chain(&hf).find(|v| **v <= 0.0) {
             return Err(BearingError::invalid(
                 "position",
@@ -205,10 +282,11 @@ impl FiniteBearing {
         &self,
         pos: [f64; 2],
         vel: [f64; 2],
-        mask: &[bool],
+        layout: &Layout,
         start: Option<&[f64]>,
     ) -> Result<Film, BearingError> {
-        let g = self.grid(pos)?;
+        let g = self.grid(pos, layout)?;
+        let mask = &layout.mask;
         let (nt, nz) = (g.nt, g.nz);
         let n = nt * (nz + 1);
         // source per node: ∂H/∂θ (conservative) + 2 ∂H/∂τ; b = −source
@@ -307,17 +385,17 @@ impl FiniteBearing {
         &self,
         wd: f64,
         dir: [f64; 2],
-        mask: &[bool],
+        layout: &Layout,
         speed_rpm: f64,
         load_n: f64,
     ) -> Result<(Position, Film, Mat2, Mat2), BearingError> {
         // start: the short-bearing eccentricity for this load, or 0.3 when it is unavailable
         let mut pos = [0.3 * dir[0], 0.3 * dir[1]];
-        let mut film = self.solve(pos, [0.0, 0.0], mask, None)?;
+        let mut film = self.solve(pos, [0.0, 0.0], layout, None)?;
         let target = [-wd * dir[0], -wd * dir[1]];
         for _ in 0..60 {
             let r = [film.force[0] - target[0], film.force[1] - target[1]];
-            let (k, cdamp) = self.perturbation(pos, mask, &film)?;
+            let (k, cdamp) = self.perturbation(pos, layout, &film)?;
             if r[0].hypot(r[1]) <= 1e-9 * wd {
                 return Ok((pos, film, k, cdamp));
             }
@@ -349,7 +427,7 @@ impl FiniteBearing {
                 }
             }
             pos = [pos[0] + d[0], pos[1] + d[1]];
-            film = self.solve(pos, [0.0, 0.0], mask, Some(&film.p))?;
+            film = self.solve(pos, [0.0, 0.0], layout, Some(&film.p))?;
         }
         Err(BearingError::NoEquilibrium {
             speed_rpm,
@@ -363,7 +441,7 @@ impl FiniteBearing {
     fn stiffness_fd(
         &self,
         pos: [f64; 2],
-        mask: &[bool],
+        layout: &Layout,
         f0: &Film,
     ) -> Result<[[f64; 2]; 2], BearingError> {
         let d = 1e-5;
@@ -372,8 +450,8 @@ impl FiniteBearing {
             let (mut a, mut b) = (pos, pos);
             a[j] += d;
             b[j] -= d;
-            let fa = self.solve(a, [0.0, 0.0], mask, Some(&f0.p))?;
-            let fb = self.solve(b, [0.0, 0.0], mask, Some(&f0.p))?;
+            let fa = self.solve(a, [0.0, 0.0], layout, Some(&f0.p))?;
+            let fb = self.solve(b, [0.0, 0.0], layout, Some(&f0.p))?;
             for (i, row) in k.iter_mut().enumerate() {
                 row[j] = -(fa.force[i] - fb.force[i]) / (2.0 * d);
             }
@@ -385,7 +463,7 @@ impl FiniteBearing {
     fn damping_fd(
         &self,
         pos: [f64; 2],
-        mask: &[bool],
+        layout: &Layout,
         f0: &Film,
     ) -> Result<[[f64; 2]; 2], BearingError> {
         let d = 1e-5;
@@ -394,8 +472,8 @@ impl FiniteBearing {
             let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
             a[j] = d;
             b[j] = -d;
-            let fa = self.solve(pos, a, mask, Some(&f0.p))?;
-            let fb = self.solve(pos, b, mask, Some(&f0.p))?;
+            let fa = self.solve(pos, a, layout, Some(&f0.p))?;
+            let fb = self.solve(pos, b, layout, Some(&f0.p))?;
             for (i, row) in c.iter_mut().enumerate() {
                 row[j] = -(fa.force[i] - fb.force[i]) / (2.0 * d);
             }
@@ -409,10 +487,11 @@ impl FiniteBearing {
     pub fn perturbation(
         &self,
         pos: [f64; 2],
-        mask: &[bool],
+        layout: &Layout,
         f0: &Film,
     ) -> Result<(Mat2, Mat2), BearingError> {
-        let g = self.grid(pos)?;
+        let g = self.grid(pos, layout)?;
+        let mask = &layout.mask;
         let (nt, nz) = (g.nt, g.nz);
         let active: Vec<bool> = (0..nt * (nz + 1))
             .map(|k| k < nt * nz && !mask[k % nt] && f0.p[k] > 0.0)
@@ -528,9 +607,9 @@ impl FiniteBearing {
         let wd = load_n / scale;
         let dir = frame.load_direction;
         let load_angle = dir[1].atan2(dir[0]);
-        let mask = self.groove_mask(load_angle);
+        let layout = self.layout(load_angle);
         let speed_rpm = omega * 30.0 / PI;
-        let (pos, film, kd, cd) = self.equilibrium(wd, dir, &mask, speed_rpm, load_n)?;
+        let (pos, film, kd, cd) = self.equilibrium(wd, dir, &layout, speed_rpm, load_n)?;
         // rotor-frame dimensional coefficients: K = scale/c · K̄, C = scale/(cΩ) · C̄
         let k = [
             [kd[0][0] * scale / c, kd[0][1] * scale / c],
@@ -579,7 +658,17 @@ impl FiniteBearing {
             eccentricity_ratio: e,
             attitude_angle_deg: Some(phi.to_degrees()),
             sommerfeld: Some(mu * n_rev * self.length_m * 2.0 * r / load_n * (r / c).powi(2)),
-            min_film_m: c * (1.0 - e),
+            // circular bore: c(1 − ε); lobed: the thinnest film on the grid (nodes and faces)
+            min_film_m: if self.lobes.is_none() {
+                c * (1.0 - e)
+            } else {
+                let g = self.grid(pos, &layout)?;
+                c * g
+                    .hn
+                    .iter()
+                    .chain(&g.hf)
+                    .fold(f64::INFINITY, |m, v| m.min(*v))
+            },
             max_pressure_pa: Some(pmax),
             // Q = c Ω R² / 2 · (dimensionless flow), T = μ Ω R⁴ / c · (dimensionless torque)
             flow_m3_s: Some(c * omega * r * r / 2.0 * film.end_flow),
@@ -593,8 +682,8 @@ impl FiniteBearing {
             dimensionless_frame: Some(FRAME_NOTE.to_string()),
         };
         let diff = if check {
-            let kf = self.stiffness_fd(pos, &mask, &film)?;
-            let cf = self.damping_fd(pos, &mask, &film)?;
+            let kf = self.stiffness_fd(pos, &layout, &film)?;
+            let cf = self.damping_fd(pos, &layout, &film)?;
             let kn = kd.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
             let cn = cd.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
             let mut d: f64 = 0.0;

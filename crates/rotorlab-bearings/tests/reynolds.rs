@@ -3,7 +3,7 @@
 //! convergence, force balance at equilibrium, the two coefficient methods, and the Someya
 //! two-axial-groove table.
 
-use rotorlab_bearings::reynolds::{Cavitation, FiniteBearing, Groove};
+use rotorlab_bearings::reynolds::{Cavitation, FiniteBearing, Groove, Lobes};
 use rotorlab_bearings::short::ShortBearing;
 use rotorlab_bearings::{BearingError, LoadFrame};
 use std::f64::consts::PI;
@@ -22,11 +22,12 @@ fn bearing(l_over_d: f64, nt: usize, nz: usize, cav: Cavitation) -> FiniteBearin
         n_theta: nt,
         n_z: nz,
         cavitation: cav,
+        lobes: None,
     }
 }
 
-fn no_grooves(b: &FiniteBearing) -> Vec<bool> {
-    vec![false; b.n_theta]
+fn no_grooves(b: &FiniteBearing) -> rotorlab_bearings::reynolds::Layout {
+    b.layout(-PI / 2.0)
 }
 
 /// Dimensionless force of the film at journal position (ε, 0), no squeeze.
@@ -321,4 +322,71 @@ fn friction_and_side_flow() {
     let (qf, qs) = (p.flow_m3_s.unwrap(), q.flow_m3_s.unwrap());
     println!("side flow {qf:.4e} vs short {qs:.4e} m^3/s");
     assert!((qf - qs).abs() < 0.02 * qs, "{qf} vs {qs}");
+}
+
+/// Lobed bores: zero preload is the circular bore exactly (1e-12); an elliptical (lemon) bore
+/// with preload 0.5, lobes centred on the load line, has its minimum film below the set-bore
+/// clearance (1 − m)c, and its preloaded lobes make it far stiffer in the load direction than
+/// the circular bore of the same machined clearance (here 32×) at a smaller eccentricity.
+#[test]
+fn lobed_bores() {
+    let omega = 300.0;
+    let w = 2000.0;
+    let plain = bearing(0.5, 96, 10, Cavitation::Reynolds);
+    let zero = FiniteBearing {
+        lobes: Some(Lobes {
+            count: 2,
+            preload: 0.0,
+            offset: 0.5,
+            first: -PI / 2.0,
+        }),
+        ..plain.clone()
+    };
+    let a = plain
+        .operating_point(w, omega, &LoadFrame::default())
+        .unwrap();
+    let b = zero
+        .operating_point(w, omega, &LoadFrame::default())
+        .unwrap();
+    assert!((a.eccentricity_ratio - b.eccentricity_ratio).abs() < 1e-12);
+    assert!((a.k[1][1] - b.k[1][1]).abs() < 1e-9 * a.k[1][1]);
+    let lemon = FiniteBearing {
+        lobes: Some(Lobes {
+            count: 2,
+            preload: 0.5,
+            offset: 0.5,
+            first: -PI / 2.0,
+        }),
+        ..plain.clone()
+    };
+    let l = lemon
+        .operating_point(w, omega, &LoadFrame::default())
+        .unwrap();
+    println!(
+        "plain: eps {:.4} phi {:.2} kyy {:.4e}; lemon: eps {:.4} phi {:.2} kyy {:.4e} hmin {:.3e}",
+        a.eccentricity_ratio,
+        a.attitude_angle_deg.unwrap(),
+        a.k[1][1],
+        l.eccentricity_ratio,
+        l.attitude_angle_deg.unwrap(),
+        l.k[1][1],
+        l.min_film_m
+    );
+    assert!(l.min_film_m < 0.5 * C && l.min_film_m > 0.4 * C);
+    assert!(l.k[1][1] > 10.0 * a.k[1][1]);
+    assert!(l.eccentricity_ratio < a.eccentricity_ratio);
+    // a preload ≥ 1 or a single lobe is refused
+    let bad = FiniteBearing {
+        lobes: Some(Lobes {
+            count: 1,
+            preload: 0.5,
+            offset: 0.5,
+            first: 0.0,
+        }),
+        ..plain
+    };
+    assert!(
+        bad.operating_point(w, omega, &LoadFrame::default())
+            .is_err()
+    );
 }
