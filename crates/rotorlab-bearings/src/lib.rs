@@ -68,6 +68,19 @@ impl BearingError {
     }
 }
 
+/// Check that every `(value, field)` is a finite number > 0.
+pub(crate) fn check_positive(fields: &[(f64, &str)]) -> Result<(), BearingError> {
+    for &(v, name) in fields {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(BearingError::invalid(
+                name,
+                format!("{v} must be a finite number > 0"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Where the load acts: the unit vector of the load on the bearing in the rotor frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LoadFrame {

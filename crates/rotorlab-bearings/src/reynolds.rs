@@ -129,19 +129,12 @@ impl std::fmt::Debug for Film {
 impl FiniteBearing {
     /// Check the inputs.
     pub fn validate(&self) -> Result<(), BearingError> {
-        for (v, name) in [
+        crate::check_positive(&[
             (self.radius_m, "radius"),
             (self.length_m, "length"),
             (self.clearance_m, "clearance"),
             (self.viscosity_pa_s, "viscosity"),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(BearingError::invalid(
-                    name,
-                    format!("{v} must be a finite number > 0"),
-                ));
-            }
-        }
+        ])?;
         if self.n_theta < 12 || self.n_z < 2 {
             return Err(BearingError::invalid(
                 "grid",

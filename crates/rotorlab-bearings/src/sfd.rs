@@ -65,19 +65,12 @@ pub struct SqueezeFilmDamper {
 impl SqueezeFilmDamper {
     /// Check the inputs.
     pub fn validate(&self) -> Result<(), BearingError> {
-        for (v, name) in [
+        crate::check_positive(&[
             (self.radius_m, "radius"),
             (self.length_m, "length"),
             (self.clearance_m, "clearance"),
             (self.viscosity_pa_s, "viscosity"),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(BearingError::invalid(
-                    name,
-                    format!("{v} must be a finite number > 0"),
-                ));
-            }
-        }
+        ])?;
         let e = self.eccentricity_ratio;
         if !(e.is_finite() && (0.0..0.99).contains(&e)) {
             return Err(BearingError::invalid(

@@ -40,19 +40,12 @@ pub const MAX_ECCENTRICITY: f64 = 0.995;
 impl ShortBearing {
     /// Check the geometry and the viscosity.
     pub fn validate(&self) -> Result<(), BearingError> {
-        for (v, name) in [
+        crate::check_positive(&[
             (self.radius_m, "radius"),
             (self.length_m, "length"),
             (self.clearance_m, "clearance"),
             (self.viscosity_pa_s, "viscosity"),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(BearingError::invalid(
-                    name,
-                    format!("{v} must be a finite number > 0"),
-                ));
-            }
-        }
+        ])?;
         if self.clearance_m >= 0.1 * self.radius_m {
             return Err(BearingError::invalid(
                 "clearance",

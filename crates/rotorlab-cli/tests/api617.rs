@@ -1,34 +1,7 @@
 //! The command-line contract of `api617` and `iso21940` (docs/cli.md).
 
-use serde_json::Value;
-use std::path::PathBuf;
-use std::process::Command;
-
-fn repo(p: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(p)
-        .display()
-        .to_string()
-}
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorlab"))
-        .args(args)
-        .output()
-        .expect("run rotorlab");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "rotorlab {args:?} failed: {err}");
-    serde_json::from_str(&out).unwrap_or_else(|e| panic!("not JSON ({e}): {out}"))
-}
+mod common;
+use common::*;
 
 /// The example compressor: the edition is named, each case carries AF, margins, A1, Scc and
 /// the clearance checks, Level I its Q_A (= the stage formula), Q_0 criteria and CSR; the

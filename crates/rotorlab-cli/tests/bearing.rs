@@ -2,29 +2,10 @@
 //! `eccentricity_ratio`, `attitude_angle_deg`, `sommerfeld`, `min_film_m`, `K` and `C` as 2×2
 //! arrays in N/m and N·s/m in the rotor frame, and the dimensionless form with its frame.
 
+mod common;
+use common::*;
+
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::Command;
-
-fn repo(p: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(p)
-        .display()
-        .to_string()
-}
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorlab"))
-        .args(args)
-        .output()
-        .expect("run rotorlab");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 /// Friswell p.181 through the CLI (4 significant figures of the shared reference).
 #[test]
