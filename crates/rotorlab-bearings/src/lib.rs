@@ -81,6 +81,24 @@ pub(crate) fn check_positive(fields: &[(f64, &str)]) -> Result<(), BearingError>
     Ok(())
 }
 
+/// Check a journal bearing's operating condition: a finite load > 0 (N) and a speed > 0
+/// (rad/s).
+pub(crate) fn check_operating(load_n: f64, omega: f64) -> Result<(), BearingError> {
+    if !(load_n.is_finite() && load_n > 0.0) {
+        return Err(BearingError::invalid(
+            "load",
+            format!("{load_n} N must be a finite load > 0"),
+        ));
+    }
+    if !(omega.is_finite() && omega > 0.0) {
+        return Err(BearingError::invalid(
+            "speed",
+            format!("{omega} rad/s: a hydrodynamic bearing needs a speed > 0 to carry load"),
+        ));
+    }
+    Ok(())
+}
+
 /// Where the load acts: the unit vector of the load on the bearing in the rotor frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LoadFrame {

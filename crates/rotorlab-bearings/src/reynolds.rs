@@ -582,18 +582,7 @@ impl FiniteBearing {
         check: bool,
     ) -> Result<(OperatingPoint, f64), BearingError> {
         self.validate()?;
-        if !(load_n.is_finite() && load_n > 0.0) {
-            return Err(BearingError::invalid(
-                "load",
-                format!("{load_n} N must be > 0"),
-            ));
-        }
-        if !(omega.is_finite() && omega > 0.0) {
-            return Err(BearingError::invalid(
-                "speed",
-                format!("{omega} rad/s: a hydrodynamic bearing needs a speed > 0"),
-            ));
-        }
+        crate::check_operating(load_n, omega)?;
         let (r, c, mu) = (self.radius_m, self.clearance_m, self.viscosity_pa_s);
         // F = (6μΩR⁴/c²) F̄
         let scale = 6.0 * mu * omega * r.powi(4) / (c * c);

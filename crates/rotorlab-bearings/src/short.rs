@@ -98,18 +98,7 @@ impl ShortBearing {
         frame: &LoadFrame,
     ) -> Result<OperatingPoint, BearingError> {
         self.validate()?;
-        if !(load_n.is_finite() && load_n > 0.0) {
-            return Err(BearingError::invalid(
-                "load",
-                format!("{load_n} N must be a finite load > 0"),
-            ));
-        }
-        if !(omega.is_finite() && omega > 0.0) {
-            return Err(BearingError::invalid(
-                "speed",
-                format!("{omega} rad/s: a hydrodynamic bearing needs a speed > 0 to carry load"),
-            ));
-        }
+        crate::check_operating(load_n, omega)?;
         let target = load_n / self.scale(omega);
         if target >= Self::load_function(MAX_ECCENTRICITY) {
             return Err(BearingError::NoEquilibrium {

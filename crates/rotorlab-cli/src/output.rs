@@ -114,6 +114,23 @@ pub fn speeds(flag: &str, text: &str) -> Result<Vec<f64>, Failure> {
     units::parse_list(text, Quantity::AngularSpeed).map_err(|e| anyhow!("{flag}: {e}").into())
 }
 
+/// The speed list of a sweep: `--speeds` if given, else the model's `[analysis] speeds`, else
+/// an error with an example range.
+pub fn sweep_speeds(
+    flag: &Option<String>,
+    model: &rotorlab_lateral::RotorModel,
+    example: &str,
+) -> Result<Vec<f64>, Failure> {
+    match (flag, &model.analysis.speeds) {
+        (Some(s), _) => speeds("--speeds", s),
+        (None, Some(s)) => Ok(s.clone()),
+        (None, None) => Err(anyhow!(
+            "--speeds is required (e.g. --speeds {example}), or set [analysis] speeds in the model"
+        )
+        .into()),
+    }
+}
+
 /// Format an optional number.
 pub fn opt(v: Option<f64>, prec: usize) -> String {
     match v {

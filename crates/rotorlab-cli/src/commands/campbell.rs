@@ -2,7 +2,7 @@
 
 use crate::Failure;
 use crate::output::{self, Context, opt};
-use anyhow::{Context as _, anyhow};
+use anyhow::Context as _;
 use indicatif::{ProgressBar, ProgressStyle};
 use rotorlab_lateral::analysis::campbell::{CampbellOptions, CampbellResult, campbell};
 use std::io::IsTerminal;
@@ -118,16 +118,7 @@ fn write_csv(path: &PathBuf, r: &CampbellResult) -> Result<(), Failure> {
 
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let model = output::load(ctx, &a.model)?;
-    let speeds = match (&a.speeds, &model.analysis.speeds) {
-        (Some(s), _) => output::speeds("--speeds", s)?,
-        (None, Some(s)) => s.clone(),
-        (None, None) => {
-            return Err(anyhow!(
-                "--speeds is required (e.g. --speeds 0rpm..10000rpm:51), or set [analysis] speeds in the model"
-            )
-            .into());
-        }
-    };
+    let speeds = output::sweep_speeds(&a.speeds, &model, "0rpm..10000rpm:51")?;
     let n_modes = a.modes.or(model.analysis.modes).unwrap_or(12);
     let orders = a
         .orders

@@ -196,16 +196,7 @@ pub fn mid_span_node(model: &rotorlab_lateral::RotorModel) -> usize {
 
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let model = output::load(ctx, &a.model)?;
-    let speeds = match (&a.speeds, &model.analysis.speeds) {
-        (Some(s), _) => output::speeds("--speeds", s)?,
-        (None, Some(s)) => s.clone(),
-        (None, None) => {
-            return Err(anyhow!(
-                "--speeds is required (e.g. --speeds 0rpm..20000rpm:41), or set [analysis] speeds in the model"
-            )
-            .into());
-        }
-    };
+    let speeds = output::sweep_speeds(&a.speeds, &model, "0rpm..20000rpm:41")?;
     let r = stability(
         &model,
         &speeds,

@@ -289,16 +289,7 @@ fn write_csv(path: &PathBuf, r: &UnbalanceResult) -> Result<(), Failure> {
 
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let model = output::load(ctx, &a.model)?;
-    let speeds = match (&a.speeds, &model.analysis.speeds) {
-        (Some(s), _) => output::speeds("--speeds", s)?,
-        (None, Some(s)) => s.clone(),
-        (None, None) => {
-            return Err(anyhow!(
-                "--speeds is required (e.g. --speeds 0rpm..10000rpm:201), or set [analysis] speeds in the model"
-            )
-            .into());
-        }
-    };
+    let speeds = output::sweep_speeds(&a.speeds, &model, "0rpm..10000rpm:201")?;
     let opts = unbalance_options(&a, &model)?;
     let r = unbalance_response(&model, &speeds, &opts)?;
     ctx.warn(&r.warnings);
