@@ -242,17 +242,32 @@ impl FiniteBearing {
         let dth = 2.0 * PI / nt as f64;
         let dz = self.zeta_half() / nz as f64;
         let h = |th: f64| 1.0 - pos[0] * th.cos() - pos[1] * th.sin();
-        let hn: Vec<f64> = (0..nt)
+        let mut hn: Vec<f64> = (0..nt)
             .map(|i| h(i as f64 * dth) + layout.offset_n[i])
             .collect();
-        let hf: Vec<f64> = (0..nt)
+        let mut hf: Vec<f64> = (0..nt)
             .map(|i| h((i as f64 + 0.5) * dth) + layout.offset_f[i])
             .collect();
-        if let Some(v) = hn.iter().chain(&hf).find(|v| **v <= 0.0) {
-            return Err(BearingError::invalid(
-                "position",
-                format!("the journal touches the bearing (film {v:.3e} of the clearance)"),
-            ));
+        // only the film next to film nodes matters (grooves and the space between pads carry
+        // no film); elsewhere any positive value will do
+        for i in 0..nt {
+            let film_node = !layout.mask[i];
+            let film_face = film_node || !layout.mask[(i + 1) % nt];
+            if (film_node && hn[i] <= 0.0) || (film_face && hf[i] <= 0.0) {
+                return Err(BearingError::invalid(
+                    "position",
+                    format!(
+                        "the journal touches the bearing (film {:.3e} of the clearance)",
+                        hn[i].min(hf[i])
+                    ),
+                ));
+            }
+            if !film_node {
+                hn[i] = hn[i].max(1.0);
+            }
+            if !film_face {
+                hf[i] = hf[i].max(1.0);
+            }
         }
         Ok(Grid {
             nt,
@@ -299,6 +314,17 @@ impl FiniteBearing {
         };
         let mut p = vec![0.0; n];
         for it in 0..200 {
+            if !active.iter().any(|a| *a) {
+                // a fully divergent film (e.g. an unloaded pad): no pressure anywhere
+                return Ok(Film {
+                    force: [0.0; 2],
+                    p: vec![0.0; n],
+                    sweeps: it,
+                    end_flow: 0.0,
+                    friction: g.flow_and_friction(&vec![0.0; n], self.zeta_half()).1,
+                    operator: None,
+                });
+            }
             let op = std::sync::Arc::new(Operator::new(&g, &active)?);
             let mut rhs: Vec<f64> = op.unknowns.iter().map(|&k| -src[k % nt]).collect();
             op.solve(&mut rhs);
@@ -489,6 +515,9 @@ impl FiniteBearing {
         let active: Vec<bool> = (0..nt * (nz + 1))
             .map(|k| k < nt * nz && !mask[k % nt] && f0.p[k] > 0.0)
             .collect();
+        if !active.iter().any(|a| *a) {
+            return Ok(([[0.0; 2]; 2], [[0.0; 2]; 2]));
+        }
         // the film's final operator is this one (same pressurised set) unless the film was
         // solved with a squeeze velocity or full film (then every free node is active)
         let op = match &f0.operator {

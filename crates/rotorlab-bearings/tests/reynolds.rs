@@ -390,3 +390,32 @@ fn lobed_bores() {
             .is_err()
     );
 }
+
+/// A partial-arc bearing (a 150° arc centred on the load, the rest one wide groove) carries
+/// the load, at a larger eccentricity than the full bore; turned away from the load it cannot,
+/// and says so (no equilibrium) instead of failing on an empty film.
+#[test]
+fn partial_arc_bearing() {
+    let omega = 300.0;
+    let w = 2000.0;
+    let full = bearing(0.5, 144, 10, Cavitation::Reynolds);
+    let arc = |centre_deg: f64| FiniteBearing {
+        // the missing 210° arc, centred opposite the film
+        grooves: vec![Groove {
+            angle: (centre_deg + 180.0).to_radians(),
+            width: 210f64.to_radians(),
+        }],
+        ..full.clone()
+    };
+    let a = full
+        .operating_point(w, omega, &LoadFrame::default())
+        .unwrap();
+    let p = arc(0.0)
+        .operating_point(w, omega, &LoadFrame::default())
+        .unwrap();
+    assert!(p.eccentricity_ratio > a.eccentricity_ratio);
+    let e = arc(180.0)
+        .operating_point(w, omega, &LoadFrame::default())
+        .unwrap_err();
+    assert!(matches!(e, BearingError::NoEquilibrium { .. }), "{e}");
+}
