@@ -26,6 +26,7 @@ fn main() {
         n_z: 10,
         cavitation: Cavitation::Reynolds,
         lobes: None,
+        density_kg_m3: 870.0,
     };
     let omega = 3000.0 * std::f64::consts::PI / 30.0;
     let frame = LoadFrame::default();

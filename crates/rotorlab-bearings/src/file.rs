@@ -27,6 +27,7 @@ struct Raw {
     grid: Option<[usize; 2]>,
     cavitation: Option<String>,
     lobes: Option<RawLobes>,
+    density: Option<Value>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -168,6 +169,16 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
     let length = si(&raw.length, Quantity::Length, "length")?;
     let clearance = si(&raw.clearance, Quantity::Length, "clearance")?;
     let viscosity = si(&raw.viscosity, Quantity::Viscosity, "viscosity")?;
+    let density = match &raw.density {
+        Some(v) => si(v, Quantity::Density, "density")?,
+        None => crate::DEFAULT_OIL_DENSITY,
+    };
+    if !(density.is_finite() && density > 0.0) {
+        return Err(BearingError::invalid(
+            format!("{file}: density"),
+            format!("{density} kg/m^3 must be > 0"),
+        ));
+    }
     let name = raw.name.clone().unwrap_or_else(|| {
         std::path::Path::new(file)
             .file_stem()
@@ -209,6 +220,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
                 "short",
             )?;
             let bearing = ShortBearing {
+                density_kg_m3: density,
                 radius_m: radius,
                 length_m: length,
                 clearance_m: clearance,
@@ -262,6 +274,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
                 }),
             };
             let bearing = FiniteBearing {
+                density_kg_m3: density,
                 lobes,
                 radius_m: radius,
                 length_m: length,

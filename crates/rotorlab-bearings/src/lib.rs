@@ -99,6 +99,18 @@ pub(crate) fn check_operating(load_n: f64, omega: f64) -> Result<(), BearingErro
     Ok(())
 }
 
+/// Default lubricant density for the Reynolds number, kg/m³ (a mineral oil).
+pub const DEFAULT_OIL_DENSITY: f64 = 870.0;
+
+/// Film Reynolds number `ρΩRc/μ` and the Taylor-vortex limit `41.2 √(R/c)` (Taylor 1923):
+/// above the limit the laminar theory of these calculators is doubtful.
+pub fn film_reynolds(density: f64, omega: f64, radius: f64, clearance: f64, mu: f64) -> (f64, f64) {
+    (
+        density * omega * radius * clearance / mu,
+        41.2 * (radius / clearance).sqrt(),
+    )
+}
+
 /// Where the load acts: the unit vector of the load on the bearing in the rotor frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LoadFrame {
@@ -186,6 +198,11 @@ pub struct OperatingPoint {
     pub friction_torque_n_m: Option<f64>,
     /// friction power = torque × speed, W
     pub friction_power_w: Option<f64>,
+    /// Reynolds number of the film ρΩRc/μ (`null` for a damper)
+    pub reynolds_number: Option<f64>,
+    /// the Taylor-vortex limit 41.2 √(R/c): above it the laminar film theory used here is
+    /// doubtful (`null` for a damper)
+    pub reynolds_limit: Option<f64>,
     /// journal centre relative to the bearing centre, rotor frame, m (`null` for a damper)
     pub journal_position_m: Option<[f64; 2]>,
     /// stiffness [[kxx, kxy], [kyx, kyy]], N/m, rotor frame (JSON `K`)

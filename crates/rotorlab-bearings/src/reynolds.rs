@@ -61,6 +61,8 @@ pub struct FiniteBearing {
     pub cavitation: Cavitation,
     /// lobed (preloaded) bore: elliptical, offset halves, multi-lobe; `None` for a circular bore
     pub lobes: Option<Lobes>,
+    /// lubricant density, kg/m³ (only for the Reynolds number)
+    pub density_kg_m3: f64,
 }
 
 /// A bore of `count` equal lobes (arcs). Lobe k spans `[first + k·2π/count, first +
@@ -662,6 +664,7 @@ impl FiniteBearing {
         // p = P · 6μΩR²/c²
         let pmax = film.p.iter().fold(0.0f64, |m, v| m.max(*v)) * scale / (r * r);
         let n_rev = omega / (2.0 * PI);
+        let re = crate::film_reynolds(self.density_kg_m3, omega, r, c, mu);
         let point = OperatingPoint {
             speed_rpm,
             speed_rad_s: omega,
@@ -685,6 +688,8 @@ impl FiniteBearing {
             flow_m3_s: Some(c * omega * r * r / 2.0 * film.end_flow),
             friction_torque_n_m: Some(mu * omega * r.powi(4) / c * film.friction),
             friction_power_w: Some(mu * omega * omega * r.powi(4) / c * film.friction),
+            reynolds_number: Some(re.0),
+            reynolds_limit: Some(re.1),
             journal_position_m: Some([pos[0] * c, pos[1] * c]),
             k,
             c: cc,

@@ -142,6 +142,8 @@ impl SqueezeFilmDamper {
             flow_m3_s: None,
             friction_torque_n_m: None,
             friction_power_w: None,
+            reynolds_number: None,
+            reynolds_limit: None,
             journal_position_m: None,
             k: [[kk, 0.0], [0.0, kk]],
             c: [[cc, 0.0], [0.0, cc]],

@@ -31,6 +31,8 @@ pub struct ShortBearing {
     pub clearance_m: f64,
     /// dynamic viscosity μ, Pa·s
     pub viscosity_pa_s: f64,
+    /// lubricant density, kg/m³ (only for the Reynolds number)
+    pub density_kg_m3: f64,
 }
 
 /// Largest eccentricity ratio accepted: beyond it the film is thinner than 0.5 % of the
@@ -168,6 +170,13 @@ impl ShortBearing {
         let pos_load = [c * e * phi.sin(), -c * e * phi.cos()];
         let n_rev = omega / (2.0 * PI);
         let d = 2.0 * self.radius_m;
+        let re = crate::film_reynolds(
+            self.density_kg_m3,
+            omega,
+            self.radius_m,
+            c,
+            self.viscosity_pa_s,
+        );
         // friction torque: Couette shear over the whole circumference (full film assumed in the
         // cavitated half, an upper bound) plus the pressure term e W sin φ / 2
         let torque = 2.0 * PI * self.viscosity_pa_s * omega * self.radius_m.powi(3) * self.length_m
@@ -188,6 +197,8 @@ impl ShortBearing {
             flow_m3_s: Some(e * c * omega * self.radius_m * self.length_m),
             friction_torque_n_m: Some(torque),
             friction_power_w: Some(torque * omega),
+            reynolds_number: Some(re.0),
+            reynolds_limit: Some(re.1),
             journal_position_m: Some(frame.to_rotor(pos_load)),
             k: mat_rotate(&k_load, frame),
             c: mat_rotate(&c_load, frame),

@@ -36,6 +36,7 @@ fn friswell() -> (ShortBearing, f64, f64) {
             length_m: num(&i["length_m"]),
             clearance_m: num(&i["radial_clearance_m"]),
             viscosity_pa_s: num(&i["viscosity_Pa_s"]),
+            density_kg_m3: 870.0,
         },
         num(&i["load_N"]),
         num(&i["speed_rpm"]) * PI / 30.0,

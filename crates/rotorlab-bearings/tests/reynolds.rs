@@ -23,6 +23,7 @@ fn bearing(l_over_d: f64, nt: usize, nz: usize, cav: Cavitation) -> FiniteBearin
         n_z: nz,
         cavitation: cav,
         lobes: None,
+        density_kg_m3: 870.0,
     }
 }
 
@@ -52,6 +53,7 @@ fn short_bearing_limit() {
             length_m: b.length_m,
             clearance_m: C,
             viscosity_pa_s: MU,
+            density_kg_m3: 870.0,
         };
         // the load Ocvirk carries at ε = 0.5
         let w =
@@ -315,6 +317,7 @@ fn friction_and_side_flow() {
         length_m: sb.length_m,
         clearance_m: C,
         viscosity_pa_s: MU,
+        density_kg_m3: 870.0,
     };
     let w = ShortBearing::load_function(0.5) * MU * omega * R * sb.length_m.powi(3) / (4.0 * C * C);
     let p = sb.operating_point(w, omega, &LoadFrame::default()).unwrap();

@@ -137,3 +137,25 @@ fn bearing_plain_finite_length() {
     assert_eq!(code, 2);
     assert!(err.contains("overlap"), "{err}");
 }
+
+/// The film Reynolds number ρΩRc/μ is reported with the Taylor-vortex limit 41.2√(R/c); above
+/// it the command warns that the laminar theory is doubtful.
+#[test]
+fn bearing_reynolds_number_warning() {
+    let def = repo("examples/bearings/plain_two_axial_groove.toml");
+    let (code, out, err) = run(&[
+        "bearing", &def, "--speeds", "3000rpm", "--load", "5kN", "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let p = &v["points"][0];
+    // 870 kg/m³ × 314.16 rad/s × 0.05 m × 75 µm / 0.02 Pa·s; limit 41.2 √(0.05/75e-6)
+    let re = 870.0 * 3000.0 * std::f64::consts::PI / 30.0 * 0.05 * 75e-6 / 0.02;
+    assert!((p["reynolds_number"].as_f64().unwrap() - re).abs() < 1e-9 * re);
+    let lim = 41.2 * (0.05f64 / 75e-6).sqrt();
+    assert!((p["reynolds_limit"].as_f64().unwrap() - lim).abs() < 1e-9 * lim);
+    assert!(!err.contains("laminar"), "{err}");
+    let (code, _, err) = run(&["bearing", &def, "--speeds", "80000rpm", "--load", "5kN"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("Taylor-vortex limit"), "{err}");
+}

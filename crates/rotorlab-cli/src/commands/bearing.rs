@@ -136,7 +136,6 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
 }
 
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
-    let _ = ctx;
     let def = load(&a.def).map_err(bearing_err)?;
     let speeds = output::speeds("--speeds", &a.speeds)?;
     let load_n = match &a.load {
@@ -154,6 +153,21 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let pts = def
         .operating_points(&speeds, load_n, &frame)
         .map_err(bearing_err)?;
+    // the laminar film theory is doubtful above the Taylor-vortex limit
+    if let Some(p) = pts
+        .iter()
+        .find(|p| matches!((p.reynolds_number, p.reynolds_limit), (Some(r), Some(l)) if r > l))
+    {
+        ctx.warn(&[rotorlab_core::Warning::new(
+            "laminar_doubtful",
+            format!(
+                "film Reynolds number {:.0} exceeds the Taylor-vortex limit {:.0} from {:.0} rpm: the laminar theory used is doubtful (no turbulence correction yet)",
+                p.reynolds_number.unwrap_or(0.0),
+                p.reynolds_limit.unwrap_or(0.0),
+                p.speed_rpm
+            ),
+        )]);
+    }
     if a.json {
         output::print_json(
             "bearing",
