@@ -98,6 +98,22 @@ impl BearingDef {
         }
     }
 
+    /// The mid-plane film pressure at equilibrium (`(θ deg from +x, p Pa)`), for the
+    /// finite-length bearing; `None` for the other types.
+    pub fn mid_plane_pressure(
+        &self,
+        load_n: f64,
+        omega: f64,
+        frame: &LoadFrame,
+    ) -> Option<Result<Vec<(f64, f64)>, BearingError>> {
+        match self {
+            BearingDef::Plain { bearing, .. } => {
+                Some(bearing.mid_plane_pressure(load_n, omega, frame))
+            }
+            _ => None,
+        }
+    }
+
     /// Whether the definition needs a load.
     pub fn needs_load(&self) -> bool {
         matches!(self, BearingDef::Short { .. } | BearingDef::Plain { .. })

@@ -593,6 +593,29 @@ impl FiniteBearing {
         Ok(self.solve_point(load_n, omega, frame, false)?.0)
     }
 
+    /// The film pressure at the mid-plane at equilibrium for a load `load_n` (N) along
+    /// `frame` at speed `omega` (rad/s): `(θ from +x in deg, p in Pa)` per grid node.
+    pub fn mid_plane_pressure(
+        &self,
+        load_n: f64,
+        omega: f64,
+        frame: &LoadFrame,
+    ) -> Result<Vec<(f64, f64)>, BearingError> {
+        self.validate()?;
+        crate::check_operating(load_n, omega)?;
+        let (r, c, mu) = (self.radius_m, self.clearance_m, self.viscosity_pa_s);
+        let scale = 6.0 * mu * omega * r.powi(4) / (c * c);
+        let dir = frame.load_direction;
+        let layout = self.layout(dir[1].atan2(dir[0]));
+        let (_, film, _, _) =
+            self.equilibrium(load_n / scale, dir, &layout, omega * 30.0 / PI, load_n)?;
+        let nt = self.n_theta;
+        // p = P · 6μΩR²/c²
+        Ok((0..nt)
+            .map(|i| (360.0 * i as f64 / nt as f64, film.p[i] * scale / (r * r)))
+            .collect())
+    }
+
     /// As [`FiniteBearing::operating_point`], and also the coefficients by small-step
     /// differences of the full free-boundary solution: returns the point and the largest
     /// difference between the two methods, relative to the largest coefficient of each matrix.

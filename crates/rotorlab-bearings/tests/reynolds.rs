@@ -422,3 +422,23 @@ fn partial_arc_bearing() {
         .unwrap_err();
     assert!(matches!(e, BearingError::NoEquilibrium { .. }), "{e}");
 }
+
+/// The mid-plane pressure carries the peak film pressure (the film is symmetric about the
+/// mid-plane and falls towards the ends), is zero in the cavitated part and ≥ 0 everywhere.
+#[test]
+fn mid_plane_pressure_profile() {
+    let b = bearing(0.5, 96, 10, Cavitation::Reynolds);
+    let (w, omega) = (2000.0, 300.0);
+    let p = b.operating_point(w, omega, &LoadFrame::default()).unwrap();
+    let prof = b
+        .mid_plane_pressure(w, omega, &LoadFrame::default())
+        .unwrap();
+    assert_eq!(prof.len(), 96);
+    let pmax = prof.iter().fold(0.0f64, |m, v| m.max(v.1));
+    assert!((pmax - p.max_pressure_pa.unwrap()).abs() < 1e-9 * pmax);
+    assert!(prof.iter().all(|v| v.1 >= 0.0));
+    assert!(
+        prof.iter().filter(|v| v.1 == 0.0).count() > 20,
+        "a cavitated arc"
+    );
+}

@@ -102,6 +102,11 @@ fn bearing_plain_finite_length() {
     assert!(v["kind"].as_str().unwrap().contains("Reynolds"));
     let pts = v["points"].as_array().unwrap();
     assert_eq!(pts.len(), 6);
+    assert!(
+        std::fs::read_to_string(&pressure)
+            .unwrap()
+            .contains("Mid-plane film pressure")
+    );
     let e: Vec<f64> = pts
         .iter()
         .map(|p| p["eccentricity_ratio"].as_f64().unwrap())

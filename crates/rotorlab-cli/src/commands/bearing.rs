@@ -32,6 +32,10 @@ pub struct Args {
     /// Write the coefficients against speed to this SVG/PNG file
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// Write the mid-plane film pressure at the first speed (finite-length bearings) to this
+    /// SVG/PNG file
+    #[arg(long, value_name = "FILE")]
+    pub pressure: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -212,6 +216,25 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
         )?;
         if !a.json {
             println!("coefficient plot written to {}", p.display());
+        }
+    }
+    if let Some(p) = &a.pressure {
+        let w = load_n.ok_or_else(|| anyhow!("--pressure needs --load"))?;
+        let field = def
+            .mid_plane_pressure(w, speeds[0], &frame)
+            .ok_or_else(|| {
+                anyhow!("--pressure: the pressure field is computed for type = \"plain\" bearings")
+            })?
+            .map_err(bearing_err)?;
+        let angle = frame.load_direction[1]
+            .atan2(frame.load_direction[0])
+            .to_degrees();
+        output::write_chart(
+            p,
+            &rotorlab_report::bearings::pressure_chart(def.name(), pts[0].speed_rpm, angle, &field),
+        )?;
+        if !a.json {
+            println!("pressure plot written to {}", p.display());
         }
     }
     Ok(())
