@@ -88,6 +88,7 @@ fn bearing_bad_input() {
 #[test]
 fn bearing_plain_finite_length() {
     let def = repo("examples/bearings/plain_two_axial_groove.toml");
+    let pressure = tmp("pressure.svg");
     let (code, out, err) = run(&[
         "bearing",
         &def,
@@ -96,6 +97,8 @@ fn bearing_plain_finite_length() {
         "--load",
         "5kN",
         "--json",
+        "--pressure",
+        pressure.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
