@@ -152,10 +152,15 @@ impl LoadFrame {
     }
 }
 
-/// `R A Rᵀ`: a 2×2 coefficient matrix from the load frame to the rotor frame.
-pub(crate) fn mat_rotate(a: &[[f64; 2]; 2], frame: &LoadFrame) -> [[f64; 2]; 2] {
+/// `R A Rᵀ` (`to_rotor`) or `Rᵀ A R` (from the rotor frame to the load frame): a 2×2
+/// coefficient matrix between the frames, R holding the load-frame axes as columns.
+fn rotate(a: &[[f64; 2]; 2], frame: &LoadFrame, to_rotor: bool) -> [[f64; 2]; 2] {
     let (x, y) = frame.axes();
-    let r = [[x[0], y[0]], [x[1], y[1]]];
+    let r = if to_rotor {
+        [[x[0], y[0]], [x[1], y[1]]]
+    } else {
+        [[x[0], x[1]], [y[0], y[1]]]
+    };
     let mut out = [[0.0; 2]; 2];
     for (i, row) in out.iter_mut().enumerate() {
         for (j, v) in row.iter_mut().enumerate() {
@@ -167,6 +172,16 @@ pub(crate) fn mat_rotate(a: &[[f64; 2]; 2], frame: &LoadFrame) -> [[f64; 2]; 2] 
         }
     }
     out
+}
+
+/// A 2×2 coefficient matrix from the load frame to the rotor frame.
+pub(crate) fn mat_rotate(a: &[[f64; 2]; 2], frame: &LoadFrame) -> [[f64; 2]; 2] {
+    rotate(a, frame, true)
+}
+
+/// A 2×2 coefficient matrix from the rotor frame to the load frame.
+pub(crate) fn mat_to_load(a: &[[f64; 2]; 2], frame: &LoadFrame) -> [[f64; 2]; 2] {
+    rotate(a, frame, false)
 }
 
 /// What the dimensionless coefficients refer to.

@@ -662,22 +662,8 @@ impl FiniteBearing {
             ],
         ];
         // dimensionless k c/W, c c ω/W in the load frame: rotate the rotor-frame matrices back
-        let to_load = |m: &[[f64; 2]; 2], f: f64| {
-            // R^T M R with R the load-frame axes
-            let (x, y) = frame_axes(frame);
-            let rt = [[x[0], x[1]], [y[0], y[1]]];
-            let mut o = [[0.0; 2]; 2];
-            for (i, row) in o.iter_mut().enumerate() {
-                for (j, v) in row.iter_mut().enumerate() {
-                    for a in 0..2 {
-                        for b in 0..2 {
-                            *v += rt[i][a] * m[a][b] * rt[j][b];
-                        }
-                    }
-                }
-            }
-            o.map(|row| row.map(|v| v * f))
-        };
+        let to_load =
+            |m: &[[f64; 2]; 2], f: f64| crate::mat_to_load(m, frame).map(|row| row.map(|v| v * f));
         let e = pos[0].hypot(pos[1]);
         // attitude: angle between the load direction and the line of centres
         let phi = {
@@ -738,11 +724,6 @@ impl FiniteBearing {
         };
         Ok((point, diff))
     }
-}
-
-fn frame_axes(frame: &LoadFrame) -> ([f64; 2], [f64; 2]) {
-    let y = [-frame.load_direction[0], -frame.load_direction[1]];
-    ([y[1], -y[0]], y)
 }
 
 /// Film thickness on the grid and the stencil weights.
