@@ -137,50 +137,6 @@ pub fn build(job: &Job, model: Option<&Mat<c64>>, use_model: &[bool]) -> Result<
             ));
         }
     }
-    // trial runs that changed nothing
-    for r in 1..job.runs.len() {
-        let (prev, cur) = (&job.runs[r - 1], &job.runs[r]);
-        let dw: f64 = (0..np)
-            .map(|j| (cur.state[j] - prev.state[j]).norm())
-            .fold(0.0, f64::max);
-        if dw == 0.0 {
-            continue;
-        }
-        let mut dmax: f64 = 0.0;
-        let mut zmax: f64 = 0.0;
-        let mut common = 0;
-        for i in 0..nr {
-            if let (Some(Reading::Vector(a)), Some(Reading::Vector(b))) =
-                (prev.readings[i], cur.readings[i])
-            {
-                dmax = dmax.max((b - a).norm());
-                zmax = zmax.max(a.norm()).max(b.norm());
-                common += 1;
-            }
-        }
-        if common == 0 {
-            continue;
-        }
-        if dmax <= 1e-12 * zmax || zmax == 0.0 {
-            return Err(BalanceError::invalid(
-                format!("runs[{r}]"),
-                format!(
-                    "run '{}' changed the weights but no reading changed from run '{}': its influence coefficient would be zero. Was the trial weight fitted, large enough, and were the readings taken anew?",
-                    cur.name, prev.name
-                ),
-            ));
-        }
-        if dmax < WEAK_TRIAL * zmax {
-            warnings.push(Warning::new(
-                "weak_trial",
-                format!(
-                    "run '{}' changed the readings by at most {:.1} % of the largest reading; aim for a change of 30 % in amplitude or 30 deg in phase (a larger trial weight)",
-                    cur.name,
-                    100.0 * dmax / zmax
-                ),
-            ));
-        }
-    }
     let mut alpha = Mat::<c64>::zeros(nr, np);
     for (j, k) in known.iter().enumerate() {
         if let Some(v) = k {
@@ -270,6 +226,7 @@ pub fn build(job: &Job, model: Option<&Mat<c64>>, use_model: &[bool]) -> Result<
             misfit[i] = if zmax > 0.0 { e / zmax } else { 0.0 };
         }
     }
+    trial_effects(job, &unknown, &alpha, &mut warnings)?;
     let worst = misfit.iter().cloned().fold(0.0, f64::max);
     if worst > 0.1 {
         let i = misfit.iter().position(|m| *m == worst).unwrap_or(0);
@@ -295,4 +252,67 @@ pub fn build(job: &Job, model: Option<&Mat<c64>>, use_model: &[bool]) -> Result<
         misfit,
         warnings,
     })
+}
+
+/// Checks that every plane fitted from trial runs changed the readings: the largest change its
+/// trial weights made, `max_i |α_ij| · max_r |w_rj − w_0j|`, against the largest reading of any
+/// run. Zero (round-off) is an error naming the first run that changed the plane's weight;
+/// below [`WEAK_TRIAL`] of the largest reading it warns `weak_trial`. The effect is judged
+/// from the fitted coefficients, not by comparing consecutive runs: a run that removes one
+/// trial and adds another may leave the readings unchanged with both coefficients non-zero
+/// (planes with the same effect, which Darlow's test reports), and a trial that changed
+/// nothing may follow a run whose readings differed.
+fn trial_effects(
+    job: &Job,
+    unknown: &[usize],
+    alpha: &Mat<c64>,
+    warnings: &mut Vec<Warning>,
+) -> Result<()> {
+    let zmax = job
+        .runs
+        .iter()
+        .flat_map(|r| r.readings.iter())
+        .filter_map(|z| match z {
+            Some(Reading::Vector(z)) => Some(z.norm()),
+            _ => None,
+        })
+        .fold(0.0, f64::max);
+    if zmax == 0.0 {
+        return Ok(());
+    }
+    for &j in unknown {
+        let w0 = job.runs[0].state[j];
+        let dw = job
+            .runs
+            .iter()
+            .map(|r| (r.state[j] - w0).norm())
+            .fold(0.0, f64::max);
+        let Some(r) = job.runs.iter().position(|r| (r.state[j] - w0).norm() > 0.0) else {
+            continue;
+        };
+        let amax = (0..alpha.nrows())
+            .map(|i| alpha[(i, j)].norm())
+            .filter(|a| a.is_finite())
+            .fold(0.0, f64::max);
+        let effect = amax * dw;
+        let (run, plane) = (&job.runs[r].name, &job.planes[j].name);
+        if effect <= 1e-9 * zmax {
+            return Err(BalanceError::invalid(
+                format!("runs[{r}]"),
+                format!(
+                    "run '{run}' changed the weight in plane '{plane}' but no reading changed beyond round-off: its influence coefficient would be zero. Was the trial weight fitted, large enough, and were the readings taken anew?"
+                ),
+            ));
+        }
+        if effect < WEAK_TRIAL * zmax {
+            warnings.push(Warning::new(
+                "weak_trial",
+                format!(
+                    "the trial weight in plane '{plane}' (run '{run}') changed the readings by at most {:.1} % of the largest reading; aim for a change of 30 % in amplitude or 30 deg in phase (a larger trial weight)",
+                    100.0 * effect / zmax
+                ),
+            ));
+        }
+    }
+    Ok(())
 }

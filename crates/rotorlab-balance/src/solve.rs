@@ -316,11 +316,20 @@ pub fn darlow(m: &Mat<c64>) -> Vec<Significance> {
         .collect();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|a, b| norm(&cols[*b]).total_cmp(&norm(&cols[*a])));
+    let largest = order.first().map(|&k| norm(&cols[k])).unwrap_or(0.0);
     let mut basis: Vec<Vec<c64>> = Vec::new();
     let mut out = Vec::new();
     for &k in &order {
         let u = &cols[k];
         let nu = norm(u);
+        if nu <= 1e-12 * largest {
+            // a column of round-off: no effect of its own (its "remainder" would be noise)
+            out.push(Significance {
+                column: k,
+                significance: 0.0,
+            });
+            continue;
+        }
         let mut v = u.clone();
         // modified Gram–Schmidt, twice for stability
         for _ in 0..2 {

@@ -265,3 +265,67 @@ fn fewer_readings_than_planes_warns() {
         );
     }
 }
+
+/// Two planes, two sensors, the Brüel & Kjær trial sequence (T1 added, then T1 removed and T2
+/// added) with the second trial's readings replaced.
+fn two_plane_job(trial2: &str) -> String {
+    format!(
+        "[machine]\nspeed = \"1480 rpm\"\n[[planes]]\nname = \"P1\"\nradius = \"150 mm\"\n[[planes]]\nname = \"P2\"\nradius = \"150 mm\"\n\
+         [[sensors]]\nname = \"S1\"\nunits = \"um pp\"\n[[sensors]]\nname = \"S2\"\nunits = \"um pp\"\n\
+         [[runs]]\nname = \"as found\"\nreadings = {{ S1 = \"170@112\", S2 = \"53@78\" }}\n\
+         [[runs]]\nname = \"trial P1\"\nadd = [{{ name = \"T1\", plane = \"P1\", weight = \"1.15 g@0\" }}]\nreadings = {{ S1 = \"235@94\", S2 = \"58@68\" }}\n\
+         [[runs]]\nname = \"trial P2\"\nremove = [\"T1\"]\nadd = [{{ name = \"T2\", plane = \"P2\", weight = \"1.15 g@0\" }}]\nreadings = {trial2}\n"
+    )
+}
+
+/// A trial is judged by its fitted coefficient, not by comparing consecutive runs.
+/// (a) The P2 trial's readings equal the as-found ones: α(P2) = (B2 − A)/T2 = 0 exactly, an
+/// error naming the run and the plane (it used to pass, with a zero correction, because its
+/// readings differ from the run before). (b) The P2 trial's readings equal the P1 trial's:
+/// α(P2) = (B1 − A)/T2 = α(P1) ≠ 0 — legitimate data from two planes with the same effect,
+/// which must be solved and reported by Darlow's test (significance 0 for parallel columns),
+/// not refused as "nothing changed".
+#[test]
+fn trial_effect_is_judged_by_its_coefficient() {
+    let e = err(&two_plane_job("{ S1 = \"170@112\", S2 = \"53@78\" }"));
+    let m = e.to_string();
+    assert!(
+        e.is_input()
+            && m.contains("runs[2]")
+            && m.contains("'P2'")
+            && m.contains("no reading changed"),
+        "{m}"
+    );
+    let job = parse_job(&two_plane_job("{ S1 = \"235@94\", S2 = \"58@68\" }"), None).unwrap();
+    let r = balance(&job, &BalanceOptions::default()).unwrap();
+    let p2 = r
+        .plane_independence
+        .iter()
+        .find(|s| s.plane == "P2")
+        .expect("P2 in the independence table");
+    // parallel columns: the remainder is round-off
+    assert!(p2.significance < 1e-6 && p2.dependent, "{p2:?}");
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.code == "non_independent_planes"),
+        "{:?}",
+        r.warnings
+    );
+}
+
+/// A column of round-off (a plane with no effect of its own) has significance 0, not the
+/// ratio of two round-off numbers.
+#[test]
+fn darlow_zero_column_is_dependent() {
+    let m = faer::Mat::from_fn(2, 2, |i, j| {
+        if j == 0 {
+            C64::new(1.0 + i as f64, 0.5)
+        } else {
+            C64::new(1e-17 * (1.0 + i as f64), -3e-17)
+        }
+    });
+    let s = rotorlab_balance::solve::darlow(&m);
+    assert_eq!(s[1].column, 1);
+    assert_eq!(s[1].significance, 0.0);
+}
