@@ -89,26 +89,109 @@ pub fn assign(cost: &[Vec<f64>]) -> Vec<usize> {
     out
 }
 
-/// One step of mode tracking: match each previous line (eigenvector, frequency) to a distinct
-/// candidate. The cost is `(1 − MAC) + 0.05·min(1, |Δω|/ω)`: shape continuity decides, and the
-/// frequency term only separates candidates of equal shape (e.g. a degenerate pair).
+/// Subspace assurance criterion `‖P b‖² / ‖b‖²`: the share of `b` that lies in the span of
+/// the `basis` vectors (`P` the orthogonal projector onto that span). With one basis vector it
+/// is [`mac`]. Basis vectors that are (nearly) combinations of the ones before them are
+/// skipped.
+pub fn subspace_mac(basis: &[&[c64]], b: &[c64]) -> f64 {
+    let bb: f64 = b.iter().map(|x| x.norm_sqr()).sum();
+    if bb == 0.0 {
+        return 0.0;
+    }
+    // orthonormal basis by modified Gram–Schmidt (twice)
+    let mut q: Vec<Vec<c64>> = Vec::with_capacity(basis.len());
+    for a in basis {
+        let na: f64 = a.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+        if na == 0.0 {
+            continue;
+        }
+        let mut v: Vec<c64> = a.to_vec();
+        for _ in 0..2 {
+            for e in &q {
+                let p: c64 = e.iter().zip(&v).map(|(x, y)| x.conj() * y).sum();
+                for (vi, ei) in v.iter_mut().zip(e) {
+                    *vi -= p * ei;
+                }
+            }
+        }
+        let nv: f64 = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+        if nv > 1e-8 * na {
+            q.push(v.iter().map(|x| x / nv).collect());
+        }
+    }
+    let proj: f64 = q
+        .iter()
+        .map(|e| {
+            e.iter()
+                .zip(b)
+                .map(|(x, y)| x.conj() * y)
+                .sum::<c64>()
+                .norm_sqr()
+        })
+        .sum();
+    (proj / bb).min(1.0)
+}
+
+/// Groups of indices whose roots agree to `1e-8·|λ|` (degenerate roots, e.g. the x/y pair of
+/// an isotropic rotor without gyroscopic coupling): `group[i]` lists the members of `i`'s
+/// group, `i` included.
+fn degenerate_groups(roots: &[c64]) -> Vec<Vec<usize>> {
+    (0..roots.len())
+        .map(|i| {
+            (0..roots.len())
+                .filter(|&j| (roots[i] - roots[j]).norm() <= 1e-8 * roots[i].norm().max(1e-300))
+                .collect()
+        })
+        .collect()
+}
+
+/// One step of mode tracking: match each previous line (eigenvector, root λ) to a distinct
+/// candidate. The cost is `(1 − MAC) + 0.05·min(1, |Δω|/ω)` with ω = Im λ: shape continuity
+/// decides, and the frequency term only separates candidates of equal shape.
+///
+/// Degenerate roots (equal λ to 1e-8·|λ|; equal frequencies with different damping, such as
+/// the forward and backward modes of a rotor with internal damping, are not degenerate) have
+/// no defined eigenvector, only a defined eigenspace, and a solver may return any basis of it:
+/// the MAC of a line of a degenerate group is then the [`subspace_mac`] of the candidate in the
+/// span of the group's vectors (and a candidate of a degenerate group is compared with the
+/// span of its group), so that both members of a pair follow the pair and not a neighbouring
+/// mode of similar shape.
 ///
 /// Returns, per line, the chosen candidate index and its MAC.
-pub fn match_modes(prev: &[(&[c64], f64)], cand: &[(&[c64], f64)]) -> Vec<(usize, f64)> {
+pub fn match_modes(prev: &[(&[c64], c64)], cand: &[(&[c64], c64)]) -> Vec<(usize, f64)> {
     if prev.is_empty() {
         return vec![];
     }
+    let pg = degenerate_groups(&prev.iter().map(|p| p.1).collect::<Vec<_>>());
+    let cg = degenerate_groups(&cand.iter().map(|p| p.1).collect::<Vec<_>>());
     let macs: Vec<Vec<f64>> = prev
         .iter()
-        .map(|(a, _)| cand.iter().map(|(b, _)| mac(a, b)).collect())
+        .enumerate()
+        .map(|(i, (a, _))| {
+            cand.iter()
+                .enumerate()
+                .map(|(j, (b, _))| {
+                    if pg[i].len() > 1 {
+                        let basis: Vec<&[c64]> = pg[i].iter().map(|&k| prev[k].0).collect();
+                        subspace_mac(&basis, b)
+                    } else if cg[j].len() > 1 {
+                        let basis: Vec<&[c64]> = cg[j].iter().map(|&k| cand[k].0).collect();
+                        subspace_mac(&basis, a)
+                    } else {
+                        mac(a, b)
+                    }
+                })
+                .collect()
+        })
         .collect();
     let cost: Vec<Vec<f64>> = prev
         .iter()
         .enumerate()
-        .map(|(i, (_, fa))| {
+        .map(|(i, (_, la))| {
             cand.iter()
                 .enumerate()
-                .map(|(j, (_, fb))| {
+                .map(|(j, (_, lb))| {
+                    let (fa, fb) = (la.im, lb.im);
                     let rel = (fa - fb).abs() / fa.abs().max(fb.abs()).max(1e-300);
                     (1.0 - macs[i][j]) + 0.05 * rel.min(1.0)
                 })
@@ -148,10 +231,41 @@ mod tests {
         let e1 = [c64::new(1.0, 0.0), c64::new(0.0, 0.0)];
         let e2 = [c64::new(0.0, 0.0), c64::new(1.0, 0.0)];
         // previous: line 0 = e1 at 10, line 1 = e2 at 12; now the frequencies have crossed
-        let prev = [(&e1[..], 10.0), (&e2[..], 12.0)];
-        let cand = [(&e2[..], 11.5), (&e1[..], 12.5)];
+        let w = |f: f64| c64::new(-0.01 * f, f);
+        let prev = [(&e1[..], w(10.0)), (&e2[..], w(12.0))];
+        let cand = [(&e2[..], w(11.5)), (&e1[..], w(12.5))];
         let m = match_modes(&prev, &cand);
         assert_eq!(m[0].0, 1);
         assert_eq!(m[1].0, 0);
+    }
+
+    /// A degenerate pair returned in a rotated basis must still be followed by both of its
+    /// lines, even when a neighbouring mode's shape resembles one old member more than either
+    /// new member does (the single-vector MAC would pick the neighbour).
+    #[test]
+    fn degenerate_pair_follows_its_eigenspace() {
+        let c = |x: f64| c64::new(x, 0.0);
+        // the pair's eigenspace: span{e1, e2}; a third mode m3 close in shape to e1
+        let e1 = [c(1.0), c(0.0), c(0.0)];
+        let e2 = [c(0.0), c(1.0), c(0.0)];
+        let m3 = [c(0.8), c(0.0), c(0.6)];
+        // new basis of the pair, rotated by 45 deg: MAC(e1, r±) = 0.5 each, MAC(e1, m3) = 0.64
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let rp = [c(h), c(h), c(0.0)];
+        let rm = [c(h), c(-h), c(0.0)];
+        assert!((mac(&e1, &rp) - 0.5).abs() < 1e-12 && (mac(&e1, &m3) - 0.64).abs() < 1e-12);
+        let w = |f: f64| c64::new(-0.01 * f, f);
+        let prev = [(&e1[..], w(10.0)), (&e2[..], w(10.0))];
+        let cand = [(&rp[..], w(10.0)), (&m3[..], w(10.5)), (&rm[..], w(10.0))];
+        let m = match_modes(&prev, &cand);
+        let mut got = [m[0].0, m[1].0];
+        got.sort();
+        assert_eq!(got, [0, 2]);
+        // the subspace MAC is the projection share: 1 inside the span, 0.64 for m3
+        assert!((m[0].1 - 1.0).abs() < 1e-12 && (m[1].1 - 1.0).abs() < 1e-12);
+        assert!((subspace_mac(&[&e1[..], &e2[..]], &m3) - 0.64).abs() < 1e-12);
+        // a dependent basis vector is skipped: span{e1, 2 e1} is the line of e1
+        let e1b = [c(2.0), c(0.0), c(0.0)];
+        assert!((subspace_mac(&[&e1[..], &e1b[..]], &rp) - 0.5).abs() < 1e-12);
     }
 }

@@ -466,3 +466,75 @@ fn bad_speed_lists() {
         .to_string();
     assert!(e.contains("-10"), "{e}");
 }
+
+/// Degenerate pairs with the sparse solver. An isotropic rotor without gyroscopic coupling has
+/// every mode as an x/y pair of equal eigenvalues, and a free–free shaft has them at rest. A
+/// single-vector Krylov space holds only one member of each pair, so the shift-invert solver
+/// used to return one member and fill the set with the next mode; the Campbell lines then
+/// jumped between modes and invented critical speeds (5200 rpm at 437 Hz). With the band
+/// Arnoldi and eigenspace tracking, shift-invert must reproduce the dense QZ solution at every
+/// speed, the two members of a pair must be equal (x/y symmetry), the one 1X critical speed of
+/// the pair must be found twice and have no defined whirl.
+#[test]
+fn degenerate_pairs_with_the_shift_invert_solver() {
+    use rotorlab_lateral::analysis::solve::Method;
+    let sym = "[elements]\ngyroscopic = false\n[[shaft]]\nlength = \"1 m\"\nod = \"80 mm\"\nmaterial = \"steel\"\n\
+               [[disks]]\nz = \"0.5 m\"\nmass = \"80 kg\"\nip = \"0 kg*m^2\"\nit = \"0 kg*m^2\"\n\
+               [[bearings]]\nz = \"0.1 m\"\nk = \"50 MN/m\"\nc = \"5 kN*s/m\"\n[[bearings]]\nz = \"0.9 m\"\nk = \"50 MN/m\"\nc = \"5 kN*s/m\"\n";
+    let free =
+        "[[shaft]]\nlength = \"1.2 m\"\nod = \"60 mm\"\nmaterial = \"steel\"\nelements = 30\n";
+    let rpm = std::f64::consts::PI / 30.0;
+    for (text, top, degenerate_everywhere) in [(sym, 8000.0, true), (free, 10000.0, false)] {
+        let model = parse(text, "pair.toml").unwrap();
+        let speeds: Vec<f64> = (0..=40).map(|i| i as f64 * top / 40.0 * rpm).collect();
+        let run = |method| {
+            campbell(
+                &model,
+                &speeds,
+                &CampbellOptions {
+                    n_modes: 4,
+                    method,
+                    ..Default::default()
+                },
+            )
+            .unwrap()
+        };
+        let (si, de) = (run(Method::ShiftInvert), run(Method::Dense));
+        assert_eq!(si.method, Method::ShiftInvert);
+        for (a, b) in si.modes.iter().zip(&de.modes) {
+            for s in 0..speeds.len() {
+                let (fa, fb) = (a.damped_frequency_hz[s], b.damped_frequency_hz[s]);
+                assert!(
+                    rel(fa, fb) < 1e-8,
+                    "mode {} at {s}: {fa} vs {fb} Hz",
+                    a.mode
+                );
+            }
+        }
+        // the members of each pair are equal (to the solver tolerance) at rest, and for the
+        // isotropic rotor without gyroscopics at every speed
+        for l in [0, 2] {
+            let (a, b) = (&si.modes[l], &si.modes[l + 1]);
+            let n = if degenerate_everywhere {
+                speeds.len()
+            } else {
+                1
+            };
+            for s in 0..n {
+                assert!(rel(a.damped_frequency_hz[s], b.damped_frequency_hz[s]) < 1e-9);
+            }
+        }
+        if degenerate_everywhere {
+            assert_eq!(si.critical_speeds.len(), 2, "{:?}", si.critical_speeds);
+            for c in &si.critical_speeds {
+                assert!(rel(c.speed_rpm, de.critical_speeds[0].speed_rpm) < 1e-7);
+                assert!(rel(c.frequency_hz * 60.0, c.speed_rpm) < 1e-7);
+                assert_eq!(c.whirl, None, "a degenerate pair has no defined whirl");
+            }
+        } else {
+            // free–free shaft: gyroscopics split each pair into backward and forward whirl
+            assert_eq!(si.modes[0].whirl, Some(Whirl::Backward));
+            assert_eq!(si.modes[1].whirl, Some(Whirl::Forward));
+        }
+    }
+}

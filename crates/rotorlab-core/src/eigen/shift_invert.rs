@@ -333,16 +333,22 @@ impl Solver {
         };
         // starting vector: a combination of the warm-start eigenvectors in the scaled state
         // space z = [u; (λ/ω_s) u], or a fixed pseudo-random vector
+        // (two combinations with different weights: the second vector of the band Arnoldi,
+        // so that both members of a degenerate pair found at the previous speed are kept)
         let mut v0: Vec<f64> = vec![0.0; 2 * n];
+        let mut v1: Vec<f64> = vec![0.0; 2 * n];
         if let Some(s) = start.filter(|s| s.iter().all(|p| p.vector.len() == n)) {
             for (j, p) in s.iter().enumerate() {
                 let wgt = 1.0 + 0.37 * j as f64;
+                let wgt1 = if j % 2 == 0 { 1.0 } else { -0.6 } + 0.11 * j as f64;
                 let l = p.lambda / scale;
                 for i in 0..n {
                     let uu = p.vector[i];
                     let vv = l * uu;
                     v0[i] += wgt * (uu.re + uu.im);
                     v0[n + i] += wgt * (vv.re + vv.im);
+                    v1[i] += wgt1 * (uu.re - uu.im);
+                    v1[n + i] += wgt1 * (vv.re - vv.im);
                 }
             }
         }
@@ -351,6 +357,20 @@ impl Solver {
                 .map(|i| 1.0 + 0.5 * (((i * 2654435761usize) % 1000) as f64 / 1000.0))
                 .collect();
         }
+        // block Arnoldi (two vectors) unless the warm start shows no double root: a cold
+        // start may face degenerate pairs (an isotropic rotor at rest), and a warm start that
+        // holds one needs both members again (arnoldi.rs module notes)
+        let block = match start {
+            Some(s) if !s.is_empty() => {
+                let double = s.iter().enumerate().any(|(i, a)| {
+                    s[i + 1..]
+                        .iter()
+                        .any(|b| (a.lambda - b.lambda).norm() <= 1e-6 * a.lambda.norm())
+                });
+                if double { 2 } else { 1 }
+            }
+            _ => 2,
+        };
         // with rigid-body modes (σ ≠ 0) their defective double roots take extra Krylov room
         let extra = if sigma != 0.0 { 8 } else { 0 };
         let mut nev = (2 * n_roots + 2 + extra).min(2 * n);
@@ -361,7 +381,8 @@ impl Solver {
                 2 * n,
                 nev,
                 &mut apply,
-                &v0,
+                &[&v0, &v1],
+                block,
                 self.options.tol,
                 max_dim,
                 self.options.max_restarts,

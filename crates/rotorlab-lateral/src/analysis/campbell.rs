@@ -14,7 +14,7 @@ use rayon::prelude::*;
 use rotorlab_core::Warning;
 use rotorlab_core::eigen::{Category, EigenPair, Tolerances, classify};
 use rotorlab_core::roots::brent;
-use rotorlab_core::tracking::{mac, match_modes};
+use rotorlab_core::tracking::{match_modes, subspace_mac};
 use rotorlab_core::units::{rad_s_to_hz, rad_s_to_rpm};
 use serde::Serialize;
 use std::sync::Arc;
@@ -372,9 +372,9 @@ pub fn campbell(
     let mut macs: Vec<Vec<Option<f64>>> = vec![vec![Some(1.0); n_lines]];
     for s in 1..speeds.len() {
         let prev_pairs = &per_speed[s - 1].pairs;
-        let prev: Vec<(&[c64], f64)> = chosen[s - 1]
+        let prev: Vec<(&[c64], c64)> = chosen[s - 1]
             .iter()
-            .map(|&i| (prev_pairs[i].vector.as_slice(), prev_pairs[i].lambda.im))
+            .map(|&i| (prev_pairs[i].vector.as_slice(), prev_pairs[i].lambda))
             .collect();
         let cand_pairs = &per_speed[s].pairs;
         if cand_pairs.len() < n_lines {
@@ -387,9 +387,9 @@ pub fn campbell(
                 ),
             ));
         }
-        let cand: Vec<(&[c64], f64)> = cand_pairs
+        let cand: Vec<(&[c64], c64)> = cand_pairs
             .iter()
-            .map(|p| (p.vector.as_slice(), p.lambda.im))
+            .map(|p| (p.vector.as_slice(), p.lambda))
             .collect();
         let m = match_modes(&prev, &cand);
         let mut row = Vec::with_capacity(n_lines);
@@ -480,43 +480,62 @@ pub fn campbell(
                     f0: f64,
                     f1: f64,
                     g: &dyn Fn(&EigenPair, f64) -> f64|
-     -> Result<(f64, EigenPair, bool), LateralError> {
+     -> Result<(f64, EigenPair, bool, bool), LateralError> {
         let mut drv = driver.clone();
-        let va = &per_speed[s].pairs[chosen[s][l]].vector;
-        let vb = &per_speed[t].pairs[chosen[t][l]].vector;
+        // the line's eigenvector at both ends, or the eigenspace of its degenerate group
+        let span = |k: usize| -> Vec<&[c64]> {
+            let pairs = &per_speed[k].pairs;
+            let i = chosen[k][l];
+            pairs
+                .iter()
+                .enumerate()
+                .filter(|(j, p)| {
+                    *j == i || (p.lambda - pairs[i].lambda).norm() <= 1e-8 * pairs[i].lambda.norm()
+                })
+                .map(|(_, p)| p.vector.as_slice())
+                .collect()
+        };
+        let (sa, sb) = (span(s), span(t));
+        let (fa, fb) = (
+            per_speed[s].pairs[chosen[s][l]].lambda.im,
+            per_speed[t].pairs[chosen[t][l]].lambda.im,
+        );
         let start = &per_speed[s].pairs;
-        let mut last: Option<EigenPair> = None;
+        let mut last: Option<(EigenPair, bool)> = None;
         let mut eval = |w: f64| -> Result<f64, rotorlab_core::CoreError> {
             let r = solve_at(model, &asm, &mut drv, w, n_roots, Some(start))
                 .map_err(|e| rotorlab_core::CoreError::invalid("root search", e.to_string()))?;
-            let best = r
-                .pairs
-                .iter()
-                .max_by(|a, b| {
-                    let ma = mac(&a.vector, va).max(mac(&a.vector, vb));
-                    let mb = mac(&b.vector, va).max(mac(&b.vector, vb));
-                    ma.total_cmp(&mb)
-                })
-                .cloned()
+            // the tracking cost of match_modes: shape (in the eigenspace) first, frequency after
+            let cost = |p: &EigenPair| {
+                let shape = subspace_mac(&sa, &p.vector).max(subspace_mac(&sb, &p.vector));
+                let df = (p.lambda.im - fa).abs().min((p.lambda.im - fb).abs());
+                (1.0 - shape) + 0.05 * (df / fa.abs().max(fb.abs()).max(1e-300)).min(1.0)
+            };
+            let k = (0..r.pairs.len())
+                .min_by(|&a, &b| cost(&r.pairs[a]).total_cmp(&cost(&r.pairs[b])))
                 .ok_or_else(|| rotorlab_core::CoreError::invalid("root search", "no modes"))?;
+            let best = r.pairs[k].clone();
             let f = g(&best, w);
-            last = Some(best);
+            last = Some((best, degenerate(&r.pairs, k)));
             Ok(f)
         };
         let (a, b) = (speeds[s], speeds[t]);
         let root = brent(&mut eval, a, b, f0, f1, 1e-9 * b.max(1.0), 60)
             .map_err(|e| LateralError::analysis("root search over speed", e))?;
-        let pair = match &last {
+        let (pair, degen) = match &last {
             Some(p) if root.evaluations > 0 => p.clone(),
             _ => {
                 let k = if root.x == a { s } else { t };
-                per_speed[k].pairs[chosen[k][l]].clone()
+                (
+                    per_speed[k].pairs[chosen[k][l]].clone(),
+                    degenerate(&per_speed[k].pairs, chosen[k][l]),
+                )
             }
         };
-        Ok((root.x, pair, root.converged))
+        Ok((root.x, pair, root.converged, degen))
     };
     let refine = |&(order, l, s, f0, f1): &(f64, usize, usize, f64, f64)| -> Result<CriticalSpeed, LateralError> {
-        let (w, pair, converged) =
+        let (w, pair, converged, degen) =
             crossing(l, s, s + 1, f0, f1, &|p: &EigenPair, w: f64| p.lambda.im - order * w)?;
         Ok(CriticalSpeed {
             speed_rpm: rad_s_to_rpm(w),
@@ -524,7 +543,12 @@ pub fn campbell(
             frequency_hz: rad_s_to_hz(pair.lambda.im),
             order,
             mode: l + 1,
-            whirl: vector_whirl(model, &pair.vector),
+            // a degenerate pair has no defined whirl (any combination of its members is a mode)
+            whirl: if degen {
+                None
+            } else {
+                vector_whirl(model, &pair.vector)
+            },
             log_dec: pair.log_dec(),
             damping_ratio: pair.damping_ratio(),
             converged,
@@ -580,7 +604,8 @@ pub fn campbell(
     }
     let refine_threshold =
         |&(l, s, t, f0, f1): &(usize, usize, usize, f64, f64)| -> Result<Threshold, LateralError> {
-            let (w, pair, converged) = crossing(l, s, t, f0, f1, &|p: &EigenPair, _| p.lambda.re)?;
+            let (w, pair, converged, _) =
+                crossing(l, s, t, f0, f1, &|p: &EigenPair, _| p.lambda.re)?;
             let (shape, whirl) = super::modal::node_shapes(model, &pair.vector);
             Ok(Threshold {
                 mode: l + 1,
