@@ -1192,8 +1192,9 @@ pub struct RecordRequest {
     pub support: Option<String>,
 }
 
-/// Diagnose one record: a one-point case with an accelerometer (or the transducer its unit
-/// implies), the given bearing, and ISO 20816-3 if group and support are given.
+/// Diagnose one record: a one-point case with the transducer its unit implies (`--units`, or
+/// else the unit the file states: displacement → proximity probe, velocity → velocity pickup,
+/// anything else → accelerometer), the given bearing, and ISO 20816-3 if group and support are given.
 pub fn diagnose_record(r: &RecordRequest) -> Result<Diagnosis> {
     let speed = match (r.speed_rpm, r.speed_from_file) {
         (Some(n), false) => SpeedSpec::Given { rpm: n },
@@ -1211,11 +1212,26 @@ pub fn diagnose_record(r: &RecordRequest) -> Result<Diagnosis> {
             ));
         }
     };
-    let sensor = match r.units.as_deref().map(EngUnit::parse).transpose() {
-        Ok(Some(u)) if u.kind == Kind::Displacement => Sensor::Proximity,
-        Ok(Some(u)) if u.kind == Kind::Velocity => Sensor::Velocity,
-        Ok(_) => Sensor::Accelerometer,
+    // the transducer from the unit: --units, else the unit the file states for the channel
+    // (a file that cannot be read here fails with its own error when the case is run)
+    let unit = match r.units.as_deref().map(EngUnit::parse).transpose() {
+        Ok(Some(u)) => Some(u),
+        Ok(None) => io::read(
+            &r.path,
+            r.channel.as_deref(),
+            &ReadOptions {
+                fs_hz: r.fs_hz,
+                time_column: None,
+            },
+        )
+        .ok()
+        .map(|s| s.meta.unit),
         Err(e) => return Err(DiagnoseError::invalid("--units", e.to_string())),
+    };
+    let sensor = match unit.map(|u| u.kind) {
+        Some(Kind::Displacement) => Sensor::Proximity,
+        Some(Kind::Velocity) => Sensor::Velocity,
+        _ => Sensor::Accelerometer,
     };
     let group = match r.group {
         Some(g) => iso20816::Group::from_number(g),

@@ -457,7 +457,7 @@ pub fn divergence_chart(l: &Lyapunov, time_unit: &str, title: &str) -> Chart {
     let y0 = l.mean_log_divergence[a];
     let fit = vec![
         (l.time[a], y0),
-        (l.time[b], y0 + l.exponent * (l.time[b] - l.time[a])),
+        (l.time[b], y0 + l.fit_slope * (l.time[b] - l.time[a])),
     ];
     Chart::new(
         title,
@@ -473,7 +473,13 @@ pub fn divergence_chart(l: &Lyapunov, time_unit: &str, title: &str) -> Chart {
     )
     .with_series(
         Series::new(fit)
-            .named(format!("slope λ1 = {:.4} /{time_unit}", l.exponent))
+            .named(match l.exponent {
+                Some(e) => format!("slope λ1 = {e:.4} /{time_unit}"),
+                None => format!(
+                    "slope {:.4} /{time_unit}: no divergence, λ1 not estimated",
+                    l.fit_slope
+                ),
+            })
             .with_style(
                 Style::line(palette(3))
                     .with_dash(Dash::Dashed)

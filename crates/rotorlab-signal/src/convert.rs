@@ -1,9 +1,13 @@
 //! Acceleration ↔ velocity ↔ displacement.
 //!
 //! - **Frequency domain** (`Method::Frequency`): X(f) is divided by (i 2π f)^m (multiplied for
-//!   differentiation); lines below the high-pass corner are set to zero (an ideal high-pass).
-//!   The record is extended by its mirror image to length 2n before the FFT, so that the
-//!   implied periodic signal has no jump at the ends.
+//!   differentiation, with the lines below the corner set to zero) and, for integration,
+//!   weighted by the zero-phase high-pass gain 1/(1 + (fc/f)^8) per integration — the magnitude of a 4th-order Butterworth high-pass applied forward and
+//!   backward, as in the time method. The record is extended by its mirror image to length 2n
+//!   before the FFT, so that the implied periodic signal has no jump at the ends. (An ideal
+//!   brick-wall high-pass rings over the whole record: the edge mismatch of the integrand, turned
+//!   into content at the corner and amplified by 1/ω^m there, gave errors of 24 µm mid-record and
+//!   339 µm at the ends on a 104 µm displacement.)
 //! - **Time domain** (`Method::Time`): each integration is a 4th-order Butterworth high-pass
 //!   (zero phase) at the corner, the cumulative trapezoidal rule, and the same high-pass again to
 //!   remove the integration constant and drift. The trapezoidal rule has the gain
@@ -12,6 +16,13 @@
 //!
 //! Both methods are exact in phase above the corner (zero-phase filters); the filtfilt high-pass
 //! gain at f is 1/(1 + (fc/f)^8) per pass, 0.4 % at 2 fc and 4·10⁻⁶ at 5 fc.
+//!
+//! # Edge transients
+//! Whatever the method, the ends of the record hold the high-pass filter's settling transient:
+//! the integration constants (the unknown initial velocity and displacement) and the mismatch
+//! of the integrand at the ends are only removed by the high-pass, whose impulse response decays
+//! as e^{−2π sin(π/8) fc t} = e^{−2.40 fc t}. [`settling_time_s`] = 4/fc (a decay to 7·10⁻⁵) is
+//! the part at each end that overall levels leave out ([`settled_range`]).
 
 use crate::channel::Signal;
 use crate::error::{Result, SignalError};
@@ -60,7 +71,8 @@ fn check_corner(fs: f64, hp: f64) -> Result<()> {
 }
 
 /// Apply (i 2π f)^(−m) (m integrations; negative m differentiates) in the frequency domain, with
-/// lines below `highpass_hz` removed. Samples in SI in, SI out.
+/// the zero-phase high-pass gain 1/(1 + (fc/f)^8) per integration at fc = `highpass_hz`.
+/// Samples in SI in, SI out.
 pub fn integrate_frequency(x: &[f64], fs_hz: f64, m: i32, highpass_hz: f64) -> Result<Vec<f64>> {
     check_corner(fs_hz, highpass_hz)?;
     let n = x.len();
@@ -77,11 +89,17 @@ pub fn integrate_frequency(x: &[f64], fs_hz: f64, m: i32, highpass_hz: f64) -> R
     let mut spec = crate::fft::rfft(&e);
     for (k, c) in spec.iter_mut().enumerate() {
         let f = k as f64 * fs_hz / nn as f64;
-        if f < highpass_hz || k == 0 {
+        if k == 0 || (m < 0 && f < highpass_hz) {
+            // differentiation keeps the ideal high-pass (it attenuates the low lines anyway)
             *c = Complex64::new(0.0, 0.0);
         } else {
             let iw = Complex64::new(0.0, 2.0 * PI * f);
-            *c *= iw.powi(-m);
+            let hp = if m > 0 {
+                (1.0 / (1.0 + (highpass_hz / f).powi(8))).powi(m)
+            } else {
+                1.0
+            };
+            *c *= iw.powi(-m) * hp;
         }
     }
     // the Nyquist line of an even length cannot carry a quadrature term
@@ -129,6 +147,20 @@ pub fn integrate_time(x: &[f64], fs_hz: f64, m: i32, highpass_hz: f64) -> Result
         }
     }
     Ok(y)
+}
+
+/// Settling time of the integration high-pass at `highpass_hz`, s: 4/fc, over which its
+/// slowest mode, e^{−2π sin(π/8) fc t}, decays to 7·10⁻⁵.
+pub fn settling_time_s(highpass_hz: f64) -> f64 {
+    4.0 / highpass_hz
+}
+
+/// The samples [start, end) of a record of `n` samples at `fs_hz` that are clear of the
+/// high-pass settling transient at both ends ([`settling_time_s`]); `None` when the record is
+/// shorter than three settling times (no settled middle of at least one settling time).
+pub fn settled_range(n: usize, fs_hz: f64, highpass_hz: f64) -> Option<(usize, usize)> {
+    let k = (settling_time_s(highpass_hz) * fs_hz).ceil() as usize;
+    (n >= 3 * k && k > 0).then_some((k, n - k))
 }
 
 /// Convert a motion channel to `to` (another motion unit): scaling to SI, integrating or

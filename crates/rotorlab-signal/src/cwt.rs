@@ -120,8 +120,9 @@ impl Normalisation {
     }
 }
 
-/// Log-spaced analysis frequencies from `f_min` to `f_max` Hz with `voices` per octave
-/// (both ends included when the span is a whole number of steps; ascending).
+/// Log-spaced analysis frequencies from `f_min` to `f_max` Hz with `voices` per octave,
+/// ascending. Both ends are always included: when the span is not a whole number of steps of
+/// 1/`voices` octave, the last step (to `f_max`) is shorter.
 pub fn log_frequencies(f_min: f64, f_max: f64, voices: usize) -> Result<Vec<f64>> {
     if !(f_min.is_finite() && f_max.is_finite() && f_min > 0.0 && f_max > f_min) {
         return Err(SignalError::invalid(
@@ -136,9 +137,17 @@ pub fn log_frequencies(f_min: f64, f_max: f64, voices: usize) -> Result<Vec<f64>
         ));
     }
     let n = ((f_max / f_min).log2() * voices as f64 + 1e-9).floor() as usize;
-    Ok((0..=n)
+    let mut f: Vec<f64> = (0..=n)
         .map(|k| f_min * 2f64.powf(k as f64 / voices as f64))
-        .collect())
+        .collect();
+    let last = *f.last().expect("n ≥ 0");
+    if last < f_max * (1.0 - 1e-9) {
+        f.push(f_max);
+    } else {
+        // the stated end, not its rounded power of two
+        *f.last_mut().expect("n ≥ 0") = f_max;
+    }
+    Ok(f)
 }
 
 /// Options of [`cwt`].

@@ -173,9 +173,21 @@ pub fn envelope_spectrum(sig: &Signal, o: &EnvelopeOptions) -> Result<Envelope> 
         }
         BandSelection::Kurtogram { levels } => {
             let k = fast_kurtogram(&sig.samples, fs, levels)?;
-            warnings.extend(k.warnings.iter().cloned());
-            let b = k.best;
-            (Some((b.low_hz, b.high_hz)), "kurtogram", Some(b))
+            let choice = impulsive_band(&k, &sig.samples, fs);
+            // the choice's own warning replaces the kurtogram's "no positive kurtosis" one
+            warnings.extend(
+                k.warnings
+                    .iter()
+                    .filter(|w| w.code != "kurtogram_not_impulsive")
+                    .cloned(),
+            );
+            match choice {
+                Ok(b) => (Some((b.low_hz, b.high_hz)), "kurtogram", Some(b)),
+                Err((full, w)) => {
+                    warnings.push(w);
+                    (Some((full.low_hz, full.high_hz)), "full", Some(full))
+                }
+            }
         }
     };
     let filtered = match band {
@@ -194,7 +206,7 @@ pub fn envelope_spectrum(sig: &Signal, o: &EnvelopeOptions) -> Result<Envelope> 
     let centred: Vec<f64> = env.iter().map(|v| v - mean).collect();
     let units = match o.kind {
         EnvelopeKind::Magnitude => sig.meta.unit.symbol.clone(),
-        EnvelopeKind::Squared => format!("{}^2", sig.meta.unit.symbol),
+        EnvelopeKind::Squared => sig.meta.unit.squared_symbol(),
     };
     let mut so = o.spectrum;
     if so.nfft > centred.len() {
@@ -459,6 +471,162 @@ pub struct Kurtogram {
     pub best: KurtogramBand,
     /// notes
     pub warnings: Vec<Warning>,
+}
+
+/// Relative energy below which a kurtogram cell counts as empty: −60 dB of the record's
+/// energy, the level of filter leakage and rounding, not of a signal component.
+pub const MIN_BAND_ENERGY: f64 = 1e-6;
+
+/// Family-wise false-alarm probability of [`kurtosis_threshold`]: the chance that a Gaussian
+/// record has any cell above its threshold.
+pub const KURTOSIS_FALSE_ALARM: f64 = 0.01;
+
+/// Upper tail of the standard normal distribution, P(Z > z) = erfc(z/√2)/2 (Numerical
+/// Recipes' erfc, fractional error < 1.2·10⁻⁷).
+fn normal_tail(z: f64) -> f64 {
+    let x = z / std::f64::consts::SQRT_2;
+    let ax = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * ax);
+    let r = t
+        * (-ax * ax - 1.26551223
+            + t * (1.00002368
+                + t * (0.37409196
+                    + t * (0.09678418
+                        + t * (-0.18628806
+                            + t * (0.27886807
+                                + t * (-1.13520398
+                                    + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
+            .exp();
+    0.5 * if x >= 0.0 { r } else { 2.0 - r }
+}
+
+/// The kurtosis that a cell of Gaussian noise exceeds with probability at most
+/// [`KURTOSIS_FALSE_ALARM`] / `n_cells` (Bonferroni over the cells of the kurtogram): q σ, with
+/// q = z + 2 (z² − 1) γ/6 the Gaussian quantile z corrected (Cornish–Fisher, skewness term
+/// doubled to be conservative) for the skewness γ ≈ 10/√N of the estimate, and σ the standard
+/// deviation of the kurtosis estimate of Gaussian noise — √(24/N) for the real
+/// signal (level 0, N samples) and 2/√(B T) for a complex envelope of bandwidth B over the
+/// record length T (B T independent complex samples; Antoni 2006 gives 2/√K for K averages of the
+/// spectral kurtosis). A band touching DC or the Nyquist frequency (other than level 0) holds
+/// its own mirror image, so its complex envelope is partly real and Gaussian noise reads up to
+/// K = 1 there: its threshold is 1 + z √(24/(B T)).
+pub fn kurtosis_threshold(
+    band: &KurtogramBand,
+    n_samples: usize,
+    fs_hz: f64,
+    n_cells: usize,
+) -> f64 {
+    let alpha = KURTOSIS_FALSE_ALARM / n_cells.max(1) as f64;
+    // z with P(Z > z) = α, by bisection
+    let (mut lo, mut hi) = (0.0, 40.0);
+    for _ in 0..100 {
+        let m = 0.5 * (lo + hi);
+        if normal_tail(m) > alpha {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    let z = 0.5 * (lo + hi);
+    let bt = (band.bandwidth_hz * n_samples as f64 / fs_hz).max(1.0);
+    let nn = if band.level == 0.0 {
+        n_samples.max(1) as f64
+    } else {
+        bt
+    };
+    // the kurtosis estimate of a short record is skewed to the right (skewness ≈ 10/√N by
+    // simulation, tools/signal/kurtosis_null.py): Cornish–Fisher, with the skewness term
+    // doubled to stay conservative in the far tail (the one-term expansion falls short there)
+    let gamma = 10.0 / nn.sqrt();
+    let q = z + 2.0 * (z * z - 1.0) * gamma / 6.0;
+    let edge = band.low_hz <= 1e-9 * fs_hz || band.high_hz >= 0.5 * fs_hz * (1.0 - 1e-9);
+    if band.level == 0.0 {
+        q * (24.0 / nn).sqrt()
+    } else if edge {
+        // a band at DC or Nyquist holds its own mirror image: its envelope is (partly) real,
+        // and a real Gaussian envelope has E|c|⁴/(E|c|²)² − 2 = 1, with the real estimate's σ
+        1.0 + q * (24.0 / bt).sqrt()
+    } else {
+        q * 2.0 / bt.sqrt()
+    }
+}
+
+/// The demodulation band of `--band auto`: the cell of largest kurtosis among those that
+/// (a) hold at least [`MIN_BAND_ENERGY`] of the record's energy (a cell with only leakage or
+/// rounding is never chosen) and (b) whose kurtosis exceeds the Gaussian-noise threshold
+/// [`kurtosis_threshold`] (an impulsive band, not the largest of many noise estimates). Ties: the
+/// lower frequency, then the coarser level (as [`Kurtogram::best`]). When no cell qualifies,
+/// `Err` with the level-0 cell (the whole band, which holds the signal's energy) and the
+/// warning `kurtogram_not_impulsive`.
+pub fn impulsive_band(
+    k: &Kurtogram,
+    x: &[f64],
+    fs_hz: f64,
+) -> std::result::Result<KurtogramBand, (KurtogramBand, Warning)> {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n.max(1) as f64;
+    let c: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    let spec = crate::fft::rfft(&c);
+    // cumulative energy per line, for the energy in [lo, hi]
+    let mut cum = Vec::with_capacity(spec.len() + 1);
+    cum.push(0.0);
+    for z in &spec {
+        cum.push(cum.last().copied().unwrap_or(0.0) + z.norm_sqr());
+    }
+    let total = *cum.last().unwrap_or(&0.0);
+    let df = fs_hz / n.max(1) as f64;
+    let energy = |b: &KurtogramBand| -> f64 {
+        let i0 = ((b.low_hz / df).ceil() as usize).min(spec.len());
+        let i1 = (((b.high_hz / df).floor() as usize) + 1).min(spec.len());
+        if total > 0.0 && i1 > i0 {
+            (cum[i1] - cum[i0]) / total
+        } else {
+            0.0
+        }
+    };
+    let n_cells: usize = k.bands.iter().map(|r| r.len()).sum();
+    let mut best: Option<KurtogramBand> = None;
+    for row in &k.bands {
+        for b in row {
+            if energy(b) < MIN_BAND_ENERGY || b.kurtosis <= kurtosis_threshold(b, n, fs_hz, n_cells)
+            {
+                continue;
+            }
+            let better = match &best {
+                None => true,
+                Some(bb) => {
+                    b.kurtosis > bb.kurtosis
+                        || (b.kurtosis == bb.kurtosis
+                            && (b.low_hz < bb.low_hz
+                                || (b.low_hz == bb.low_hz && b.level < bb.level)))
+                }
+            };
+            if better {
+                best = Some(*b);
+            }
+        }
+    }
+    match best {
+        Some(b) => Ok(b),
+        None => {
+            let full = k.bands[0][0];
+            let kb = k.best;
+            Err((
+                full,
+                Warning::new(
+                    "kurtogram_not_impulsive",
+                    format!(
+                        "no kurtogram band is impulsive: the largest kurtosis, {:.3} in {:.0}–{:.0} Hz, is within what Gaussian noise gives there (threshold {:.3}) or the band is empty; the whole band 0–{:.0} Hz is demodulated instead (give --band for a resonance band)",
+                        kb.kurtosis,
+                        kb.low_hz,
+                        kb.high_hz,
+                        kurtosis_threshold(&kb, n, fs_hz, n_cells),
+                        full.high_hz
+                    ),
+                ),
+            ))
+        }
+    }
 }
 
 /// Coefficients of MATLAB's `fir1(order, wn)` low-pass (Hamming window, unit DC gain); `wn` is

@@ -107,14 +107,21 @@ pub struct Poincare {
     pub y_label: String,
     /// the points, one per revolution
     pub points: Vec<PoincarePoint>,
-    /// the smallest p ≤ `max_period` for which every point returns within
-    /// `PERIOD_TOLERANCE` of the point p revolutions earlier (1: synchronous motion, 2: a ½X
-    /// subharmonic, …); `None`: not periodic up to `max_period` revolutions (quasi-periodic or
-    /// chaotic, or noisy)
+    /// the period in revolutions (1: synchronous motion, 2: a ½X subharmonic, …), decided from
+    /// the median return distances d_p and the tolerance τ = `period_tolerance`: p = 1 when
+    /// d_1 < τ; otherwise the smallest p ≤ `max_period` with d_p < τ, provided the one-revolution
+    /// return is clearly not a return (d_1 ≥ 2τ) and d_p < d_1/2; `None`: not periodic up to
+    /// `max_period` revolutions (quasi-periodic, chaotic, noisy), or undecided because d_1 is
+    /// between τ and 2τ (warning `poincare_marginal`)
     pub period: Option<usize>,
     /// for p = 1 … max_period, the median return distance |P_{k+p} − P_k| relative to the
     /// RMS distance of the points from their centroid plus the RMS of the signal
     pub return_distance: Vec<f64>,
+    /// τ = [`PERIOD_TOLERANCE`] + the timing allowance: the median relative distance by which a
+    /// section point moves when its instant moves by one sample (a keyphasor edge sampled as a
+    /// step is located only to within a sample, so the marks, and the points, scatter by that
+    /// much from revolution to revolution)
+    pub period_tolerance: f64,
     /// notes
     pub warnings: Vec<Warning>,
 }
@@ -210,8 +217,30 @@ pub fn poincare(
         .sum::<f64>()
         / n)
         .sqrt();
+    // timing allowance: the relative move of a point for a one-sample shift of its instant
+    let dt = 0.5 / x.fs_hz;
+    let mut moves: Vec<f64> = points
+        .iter()
+        .filter_map(|p| {
+            let (x0, x1) = (
+                crate::orbit::sample_at(x, p.time_s - dt)?,
+                crate::orbit::sample_at(x, p.time_s + dt)?,
+            );
+            let (y0, y1) = (
+                crate::orbit::sample_at(second, p.time_s - dt)?,
+                crate::orbit::sample_at(second, p.time_s + dt)?,
+            );
+            Some(
+                (((x1 - x0) / sx.max(f64::MIN_POSITIVE)).powi(2)
+                    + ((y1 - y0) / sy.max(f64::MIN_POSITIVE)).powi(2))
+                .sqrt(),
+            )
+        })
+        .collect();
+    moves.sort_by(f64::total_cmp);
+    let allowance = moves.get(moves.len() / 2).copied().unwrap_or(0.0) / (spread + 1.0);
+    let tol = PERIOD_TOLERANCE + allowance;
     let mut ret = Vec::new();
-    let mut period = None;
     let mut warnings = Vec::new();
     for p in 1..=max_period.max(1) {
         if points.len() <= p + 1 {
@@ -229,10 +258,26 @@ pub fn poincare(
         d.sort_by(f64::total_cmp);
         let med = d[d.len() / 2] / (spread + 1.0);
         ret.push(med);
-        if period.is_none() && med < PERIOD_TOLERANCE {
-            period = Some(p);
-        }
     }
+    let period = match ret.first() {
+        Some(&d1) if d1 < tol => Some(1),
+        Some(&d1) if d1 >= 2.0 * tol => ret
+            .iter()
+            .enumerate()
+            .skip(1)
+            .find(|(_, d)| **d < tol && **d < 0.5 * d1)
+            .map(|(i, _)| i + 1),
+        Some(&d1) => {
+            warnings.push(Warning::new(
+                "poincare_marginal",
+                format!(
+                    "the one-revolution return distance {d1:.4} is just above the tolerance {tol:.4}: nearly synchronous motion with scatter (noise, keyphasor timing); the period is not decided"
+                ),
+            ));
+            None
+        }
+        None => None,
+    };
     if points.len() < 4 * max_period.max(1) {
         warnings.push(Warning::new(
             "poincare_few_points",
@@ -249,6 +294,7 @@ pub fn poincare(
         points,
         period,
         return_distance: ret,
+        period_tolerance: tol,
         warnings,
     })
 }
@@ -917,8 +963,14 @@ pub struct Lyapunov {
     /// fit range, steps (inclusive)
     pub fit_steps: (usize, usize),
     /// λ₁: slope of the divergence curve over the fit range, per unit of dt (1/s, or per
-    /// iteration for dt = 1), natural logarithm
-    pub exponent: f64,
+    /// iteration for dt = 1), natural logarithm; `None` when the neighbours do not diverge
+    /// (warning `no_divergence`: the curve rises by less than 1 nat over the steps followed, so
+    /// its slope is the oscillation of the separations along a regular orbit, not a growth rate;
+    /// regular motion has λ₁ = 0)
+    pub exponent: Option<f64>,
+    /// the least-squares slope of the divergence curve over the fit range, in the unit of
+    /// `exponent` (equal to it when it is given)
+    pub fit_slope: f64,
     /// reference points used
     pub n_points: usize,
     /// notes
@@ -1032,11 +1084,12 @@ pub fn largest_lyapunov(x: &[f64], o: &LyapunovOptions) -> Result<Lyapunov> {
         }
     };
     let lam = slope(&time[ka..=kb], &y[ka..=kb]);
-    if rise < 1.0 {
+    let diverges = rise >= 1.0;
+    if !diverges {
         warnings.push(Warning::new(
             "no_divergence",
             format!(
-                "the neighbours separate by a factor of only {:.2} over {steps} steps: no exponential divergence (regular motion, λ ≈ 0)",
+                "the neighbours separate by a factor of only {:.2} over {steps} steps: no exponential divergence (regular motion, λ₁ = 0); λ₁ is not estimated (the slope {lam:.4} of the curve over steps {ka} .. {kb} is the oscillation of the separations, not a growth rate)",
                 rise.exp()
             ),
         ));
@@ -1059,7 +1112,8 @@ pub fn largest_lyapunov(x: &[f64], o: &LyapunovOptions) -> Result<Lyapunov> {
         time,
         mean_log_divergence: y,
         fit_steps: (ka, kb),
-        exponent: lam,
+        exponent: diverges.then_some(lam),
+        fit_slope: lam,
         n_points: used,
         warnings,
     })

@@ -413,7 +413,73 @@ pub fn tacholess(x: &[f64], fs_hz: f64, t0_s: f64, o: &TacholessOptions) -> Resu
     }
     let mut m = AngleModel::new(tk, th, false)?;
     m.rate = fr.iter().map(|f| 2.0 * PI * f).collect();
+    // the frame-by-frame speed carries errors of a fraction of a line that the integral turns
+    // into a drifting angle; the phase of the followed component itself corrects it
+    for _ in 0..TACHOLESS_PHASE_PASSES {
+        m = refine_by_phase(x, fs_hz, t0_s, &m, o.order)?;
+    }
     Ok(m)
+}
+
+/// Phase-demodulation passes of [`tacholess`].
+pub const TACHOLESS_PHASE_PASSES: usize = 2;
+
+/// One phase-demodulation pass: the signal resampled on the model's angle θ_c (64 samples per
+/// revolution) is multiplied by e^{−i n θ_c} and averaged over one revolution (which removes
+/// the other whole orders, and the conjugate term); the phase of the average is
+/// n (θ − θ_c) − φ for the component A cos(nθ − φ), so θ_c + (its change)/n follows the
+/// component's own phase. Knots every revolution (the average spans one: closer knots would
+/// only differentiate its noise into the speed).
+fn refine_by_phase(
+    x: &[f64],
+    fs_hz: f64,
+    t0_s: f64,
+    m: &AngleModel,
+    order: f64,
+) -> Result<AngleModel> {
+    const SPR: usize = 64;
+    let a = resample_angle(x, fs_hz, t0_s, m, SPR)?;
+    let n = a.samples.len();
+    if n < 4 * SPR {
+        return Ok(m.clone());
+    }
+    let dth = 2.0 * PI / SPR as f64;
+    let mut cs = Vec::with_capacity(n + 1);
+    cs.push(Complex64::new(0.0, 0.0));
+    for (j, v) in a.samples.iter().enumerate() {
+        let th = a.theta_start + j as f64 * dth;
+        let z = Complex64::from_polar(*v, -order * th);
+        cs.push(cs[j] + z);
+    }
+    let half = SPR / 2;
+    let mut t = Vec::new();
+    let mut th = Vec::new();
+    let mut prev: Option<f64> = None;
+    let mut first = 0.0;
+    for j in (half..n - half).step_by(SPR) {
+        let avg = cs[j + half] - cs[j - half];
+        if avg.norm() == 0.0 {
+            continue;
+        }
+        let mut ph = avg.arg();
+        if let Some(p) = prev {
+            ph = p + (ph - p + PI).rem_euclid(2.0 * PI) - PI;
+        } else {
+            first = ph;
+        }
+        prev = Some(ph);
+        let theta = a.theta_start + j as f64 * dth + (ph - first) / order;
+        if th.last().is_some_and(|&l| theta <= l) {
+            // a phase that runs backwards (the component vanishes there): keep the coarse model
+            return Ok(m.clone());
+        }
+        t.push(a.times_s[j]);
+        th.push(theta);
+    }
+    if t.len() < 3 {
+        return Ok(m.clone());
+    }
+    AngleModel::new(t, th, false)
 }
 
 /// A signal resampled to uniform shaft-angle increments.
@@ -603,7 +669,13 @@ pub fn order_track(sig: &Signal, model: &AngleModel, o: &OrderTrackOptions) -> R
             ),
         ));
     }
-    let r = o.revs_per_block.max(1);
+    if o.revs_per_block == 0 {
+        return Err(SignalError::invalid(
+            "revs_per_block",
+            "0 revolutions per block: at least 1 is needed",
+        ));
+    }
+    let r = o.revs_per_block;
     let mut warnings = Vec::new();
     for n in &o.orders {
         let p = n * r as f64;
@@ -671,6 +743,15 @@ pub fn order_track(sig: &Signal, model: &AngleModel, o: &OrderTrackOptions) -> R
             vectors,
         });
     }
+    if points.is_empty() {
+        return Err(SignalError::invalid(
+            "revs_per_block",
+            format!(
+                "the record holds {:.1} revolutions of the speed reference, fewer than one block of {r}: use fewer revolutions per block",
+                a.samples.len() as f64 / o.samples_per_rev as f64
+            ),
+        ));
+    }
     Ok(OrderTrack {
         orders: o.orders.clone(),
         units: sig.meta.unit.symbol.clone(),
@@ -683,7 +764,7 @@ pub fn order_track(sig: &Signal, model: &AngleModel, o: &OrderTrackOptions) -> R
 
 impl OrderTrack {
     /// Average the complex vectors of the points whose speed falls in the same step of
-    /// `step_rpm` (steps k·step … (k+1)·step): Bode/polar data per speed step. A point's
+    /// `step_rpm` (steps k·step … (k+1)·step; a speed within 0.1 % of a step below a boundary counts as on it, so that a constant speed at a round value with a little scatter falls in one step): Bode/polar data per speed step. A point's
     /// speed is the mean of the revolutions' speeds.
     pub fn per_speed_step(&self, step_rpm: f64) -> Result<Vec<OrderPoint>> {
         if !(step_rpm.is_finite() && step_rpm > 0.0) {
@@ -694,7 +775,9 @@ impl OrderTrack {
         }
         let mut out: Vec<(i64, Vec<&OrderPoint>)> = Vec::new();
         for p in &self.points {
-            let k = (p.speed_rpm / step_rpm).floor() as i64;
+            // a speed within 0.1 % of a step of a boundary k·step is on it: the scatter of a
+            // constant round speed (2999.99, 3000.00 rpm) must not split it over two steps
+            let k = ((p.speed_rpm / step_rpm * 1000.0).round() / 1000.0).floor() as i64;
             match out.iter_mut().find(|(kk, _)| *kk == k) {
                 Some((_, v)) => v.push(p),
                 None => out.push((k, vec![p])),

@@ -159,12 +159,20 @@ pub struct Spectrum {
     pub warnings: Vec<Warning>,
 }
 
+/// The shortest frame (samples) of an amplitude spectrum, PSD or cross spectrum.
+pub const MIN_FRAME: usize = 4;
+
 fn check_signal(x: &[f64], fs_hz: f64, n: usize, what: &str) -> Result<()> {
     crate::channel::check_fs(what, fs_hz)?;
-    if n < 2 {
+    // fewer than 4 samples leave at most one line between DC and Nyquist (and a Hann frame of
+    // 2 samples has one non-zero weight): not a spectrum; the same floor for every estimator
+    if n < MIN_FRAME {
         return Err(SignalError::invalid(
             "nfft",
-            format!("frame length {n} must be at least 2"),
+            format!(
+                "a frame of {n} samples is too short: at least {MIN_FRAME} are needed (the record has {})",
+                x.len()
+            ),
         ));
     }
     if x.len() < n {
@@ -355,7 +363,8 @@ impl Spectrum {
             .collect()
     }
 
-    /// Markers at fc + j fm, j = −count … count (sidebands of a carrier fc spaced by fm).
+    /// Markers at fc + j fm, j = −count … count (sidebands of a carrier fc spaced by fm); see
+    /// [`Spectrum::sidebands_checked`]. The warnings are dropped.
     pub fn sidebands(
         &self,
         fc_hz: f64,
@@ -363,8 +372,47 @@ impl Spectrum {
         count: usize,
         tolerance_bins: usize,
     ) -> Vec<Marker> {
+        self.sidebands_checked(fc_hz, fm_hz, count, tolerance_bins)
+            .0
+    }
+
+    /// Markers at fc + j fm, j = −count … count. The carrier (j = 0) is the largest line within
+    /// ±`tolerance_bins` of fc. A sideband (j ≠ 0) is accepted only as a local maximum within
+    /// ±`tolerance_bins` of fc + j fm, above [`SIDEBAND_FLOOR`] of the carrier's line, and
+    /// outside the carrier's main lobe (bins closer to the
+    /// carrier's line than the window's main-lobe half-width,
+    /// [`Window::main_lobe_half_width_bins`], are the carrier's own leakage); a sideband without
+    /// such a maximum is absent. When fm is less than two main-lobe half-widths the sidebands
+    /// cannot be resolved from the carrier: none is reported, with the warning
+    /// `sidebands_not_resolved`.
+    pub fn sidebands_checked(
+        &self,
+        fc_hz: f64,
+        fm_hz: f64,
+        count: usize,
+        tolerance_bins: usize,
+    ) -> (Vec<Marker>, Vec<Warning>) {
         let c = count as i64;
-        (-c..=c)
+        let half = self.window.main_lobe_half_width_bins();
+        let need_hz = 2.0 * half as f64 * self.resolution_hz;
+        let mut warnings = Vec::new();
+        let resolved = fm_hz.abs() >= need_hz * (1.0 - 1e-9);
+        if !resolved && count > 0 {
+            warnings.push(Warning::new(
+                "sidebands_not_resolved",
+                format!(
+                    "sideband spacing {fm_hz} Hz is below two main-lobe half-widths of the {} window ({need_hz} Hz at {} Hz lines): the sidebands cannot be told from the carrier's leakage; use more lines (at least {} for this spacing)",
+                    self.window.name(),
+                    self.resolution_hz,
+                    (self.fs_hz / 2.0 / (fm_hz.abs() / (2.0 * half as f64))).ceil()
+                ),
+            ));
+        }
+        let carrier = self.marker_near(fc_hz, tolerance_bins);
+        let kc = carrier
+            .map(|p| p.bin as i64)
+            .unwrap_or((fc_hz / self.resolution_hz).round() as i64);
+        let markers = (-c..=c)
             .filter_map(|j| {
                 let f = fc_hz + j as f64 * fm_hz;
                 let label = match j {
@@ -372,10 +420,45 @@ impl Spectrum {
                     j if j > 0 => format!("fc+{j}fm"),
                     j => format!("fc-{}fm", -j),
                 };
-                self.marker_near(f, tolerance_bins)
+                if j == 0 {
+                    return carrier.map(|p| Marker::new(label, f, p));
+                }
+                if !resolved {
+                    return None;
+                }
+                self.local_max_near(f, tolerance_bins, kc, half)
                     .map(|p| Marker::new(label, f, p))
             })
-            .collect()
+            .collect();
+        (markers, warnings)
+    }
+
+    /// The largest local maximum within ±`tol` bins of f and at least `half` bins from bin
+    /// `kc`, above [`SIDEBAND_FLOOR`] times the line at `kc`, interpolated.
+    fn local_max_near(&self, f: f64, tol: usize, kc: i64, half: usize) -> Option<Peak> {
+        if f < 0.0 || f > self.fs_hz / 2.0 {
+            return None;
+        }
+        let a = &self.amplitude;
+        let k0 = (f / self.resolution_hz).round() as i64;
+        let last = a.len() as i64 - 1;
+        let lo = (k0 - tol as i64).max(1);
+        let hi = (k0 + tol as i64).min(last - 1);
+        // lines 140 dB below the carrier's line (or the largest line) are rounding and
+        // quantisation (the dynamic range of a 24-bit acquisition, of 7-digit text), not
+        // sidebands
+        let reference = if kc >= 0 && (kc as usize) < a.len() {
+            a[kc as usize]
+        } else {
+            a.iter().cloned().fold(0.0, f64::max)
+        };
+        let floor = SIDEBAND_FLOOR * reference;
+        let k = (lo..=hi)
+            .filter(|&k| (k - kc).abs() >= half as i64)
+            .map(|k| k as usize)
+            .filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1] && a[k] > floor)
+            .max_by(|&i, &j| a[i].total_cmp(&a[j]))?;
+        Some(interpolate_peak(self, k))
     }
 
     fn marker_near(&self, f: f64, tol: usize) -> Option<Peak> {
@@ -405,6 +488,10 @@ impl Spectrum {
         }
     }
 }
+
+/// A sideband line must exceed this fraction of the carrier's line (−140 dB): below it, lines
+/// are rounding and quantisation, not modulation.
+pub const SIDEBAND_FLOOR: f64 = 1e-7;
 
 /// A spectral peak.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -582,7 +669,7 @@ pub fn welch(x: &[f64], fs_hz: f64, units: &str, o: &WelchOptions) -> Result<Psd
         units: if units.is_empty() {
             "1/Hz".into()
         } else {
-            format!("{units}^2/Hz")
+            format!("{}/Hz", crate::units::squared(units))
         },
         n_segments: count,
         resolution_hz: df,

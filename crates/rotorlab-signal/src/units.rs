@@ -82,6 +82,11 @@ const UNITS: &[(&[&str], Kind, f64)] = &[
     (&["mV"], Kind::Voltage, 1e-3),
 ];
 
+/// The canonical symbols of the known units.
+pub fn known_symbols() -> Vec<&'static str> {
+    UNITS.iter().map(|u| u.0[0]).collect()
+}
+
 impl EngUnit {
     /// Look up a unit symbol (`"g"`, `"m/s^2"`, `"mm/s"`, `"in/s"`, `"um"`, `"mil"`, `"V"`, `"mV"` …).
     /// An unknown symbol is an error listing the accepted ones.
@@ -104,7 +109,7 @@ impl EngUnit {
             "unit",
             format!(
                 "unknown engineering unit '{text}'; use one of: {}",
-                UNITS.iter().map(|u| u.0[0]).collect::<Vec<_>>().join(", ")
+                known_symbols().join(", ")
             ),
         ))
     }
@@ -149,6 +154,12 @@ impl EngUnit {
         EngUnit::parse(s).ok()
     }
 
+    /// The symbol of the unit squared, as a PSD or a squared envelope is written: `g^2`, but
+    /// `(mm/s)^2` and `(m/s^2)^2` for compound symbols (`mm/s^2` would read as mm/s²).
+    pub fn squared_symbol(&self) -> String {
+        squared(&self.symbol)
+    }
+
     /// Factor from this unit to `to` (same kind); an error for different kinds.
     pub fn factor_to(&self, to: &EngUnit) -> Result<f64> {
         if self.kind != to.kind || (self.kind == Kind::Other && self.symbol != to.symbol) {
@@ -161,6 +172,20 @@ impl EngUnit {
             ));
         }
         Ok(self.si_factor / to.si_factor)
+    }
+}
+
+/// `s^2`, with parentheses around a compound symbol (one holding `/`, `*`, `^`, a space or
+/// a parenthesis): `g^2`, `V^2`, `(mm/s)^2`, `(m/s^2)^2`. An empty symbol stays empty.
+pub fn squared(s: &str) -> String {
+    let s = s.trim();
+    if s.is_empty() {
+        return String::new();
+    }
+    if s.chars().any(|c| "/*^() ·²".contains(c)) {
+        format!("({s})^2")
+    } else {
+        format!("{s}^2")
     }
 }
 

@@ -51,6 +51,13 @@ impl Window {
         Window::FlatTopScipy,
     ];
 
+    /// Half-width of the main lobe, bins: the first zero of the kernel of a K-term cosine-sum
+    /// window is K bins from its centre (rectangular 1, Hann and Hamming 2, Blackman-Harris 4,
+    /// the 5-term flat-tops 5).
+    pub fn main_lobe_half_width_bins(self) -> usize {
+        self.coefficients().len()
+    }
+
     /// The cosine-sum coefficients a_k.
     pub fn coefficients(self) -> &'static [f64] {
         match self {

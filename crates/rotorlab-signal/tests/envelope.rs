@@ -121,7 +121,8 @@ fn envelope_of_amplitude_modulation_closed_form() {
         },
     )
     .unwrap();
-    assert_eq!(r2.spectrum.units, "m/s^2^2");
+    // the square of a compound unit is parenthesised (it was "m/s^2^2")
+    assert_eq!(r2.spectrum.units, "(m/s^2)^2");
     assert!((line(&r2.spectrum, fm) - 2.0 * m).abs() < 1e-9);
     assert!((line(&r2.spectrum, 2.0 * fm) - m * m / 2.0).abs() < 1e-9);
     assert!((r2.envelope_mean - (1.0 + m * m / 2.0)).abs() < 1e-9);

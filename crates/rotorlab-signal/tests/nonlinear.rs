@@ -33,8 +33,8 @@ fn logistic_map_lyapunov_is_ln2() {
         };
         let l = largest_lyapunov(&x, &o).unwrap();
         assert!(
-            (l.exponent / LN_2 - 1.0).abs() < 0.02,
-            "m = {m}: {}",
+            (l.exponent.unwrap() / LN_2 - 1.0).abs() < 0.02,
+            "m = {m}: {:?}",
             l.exponent
         );
         assert!(l.warnings.is_empty(), "{:?}", l.warnings);
@@ -69,7 +69,11 @@ fn henon_correlation_dimension_lyapunov_and_fnn() {
         },
     )
     .unwrap();
-    assert!((l.exponent / 0.419 - 1.0).abs() < 0.05, "{}", l.exponent);
+    assert!(
+        (l.exponent.unwrap() / 0.419 - 1.0).abs() < 0.05,
+        "{:?}",
+        l.exponent
+    );
     let f = false_nearest_neighbours(&x, 1, &FnnOptions::default()).unwrap();
     assert_eq!(f.dimension, Some(2), "{:?}", f.false_fraction);
     assert!(f.false_fraction[0] > 0.5);
@@ -109,8 +113,8 @@ fn lorenz_delay_dimension_lyapunov_and_correlation_dimension() {
     };
     let l = largest_lyapunov(&x, &LyapunovOptions::new(e, 0.01)).unwrap();
     assert!(
-        (l.exponent / 0.906 - 1.0).abs() < 0.10,
-        "λ = {} over {:?}",
+        (l.exponent.unwrap() / 0.906 - 1.0).abs() < 0.10,
+        "λ = {:?} over {:?}",
         l.exponent,
         l.fit_steps
     );
@@ -176,7 +180,8 @@ fn pure_sine_is_one_dimensional_and_not_chaotic() {
     .unwrap();
     assert!((c.dimension - 1.0).abs() < 0.05, "D2 = {}", c.dimension);
     let l = largest_lyapunov(&x, &LyapunovOptions::new(e, 1.0 / fs)).unwrap();
-    assert!(l.exponent.abs() < 0.01, "λ = {}", l.exponent);
+    assert_eq!(l.exponent, None, "slope {}", l.fit_slope);
+    assert!(l.fit_slope.abs() < 0.01, "λ = {}", l.fit_slope);
     assert!(l.warnings.iter().any(|w| w.code == "no_divergence"));
     // a sine with a whole number of samples per period repeats its states exactly: said so
     let x = sine(1.0, 40.0, 4000);

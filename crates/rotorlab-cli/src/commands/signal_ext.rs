@@ -769,7 +769,7 @@ fn centerline_cmd(a: CenterlineArgs, ctx: &Context) -> Result<(), Failure> {
         }
     );
     println!(
-        "{:>9} {:>10} {:>10} {:>10} {:>11} {:>11} {:>9} {:>9} {:>9}",
+        "{:>9} {:>10} {:>10} {:>10} {:>11} {:>11} {:>9} {:>9} {:>9} {:>14}",
         "time (s)",
         "speed rpm",
         "gap A V",
@@ -778,12 +778,13 @@ fn centerline_cmd(a: CenterlineArgs, ctx: &Context) -> Result<(), Failure> {
         "gap B (um)",
         "x (um)",
         "y (um)",
-        "e/c"
+        "e/c",
+        "attitude (deg)"
     );
     for p in &out.points {
         let gv = p.gap_v.unwrap_or([f64::NAN; 2]);
         println!(
-            "{:>9.3} {:>10.1} {:>10} {:>10} {:>11.2} {:>11.2} {:>9.2} {:>9.2} {:>9}",
+            "{:>9.3} {:>10.1} {:>10} {:>10} {:>11.2} {:>11.2} {:>9.2} {:>9.2} {:>9} {:>14}",
             p.time_s,
             p.speed_rpm,
             output::opt(Some(gv[0]), 4),
@@ -792,7 +793,8 @@ fn centerline_cmd(a: CenterlineArgs, ctx: &Context) -> Result<(), Failure> {
             p.gap_m[1] * 1e6,
             p.x_m * 1e6,
             p.y_m * 1e6,
-            output::opt(p.eccentricity_ratio, 3)
+            output::opt(p.eccentricity_ratio, 3),
+            output::opt(p.attitude_angle_deg, 2)
         );
     }
     Ok(())
@@ -1109,6 +1111,10 @@ fn envelope_cmd(a: EnvelopeArgs, ctx: &Context) -> Result<(), Failure> {
             .unwrap_or_default()
     );
     match (out.band_hz, &out.kurtogram_band) {
+        (Some((lo, hi)), Some(k)) if out.band_source == "full" => println!(
+            "band {lo:.1} .. {hi:.1} Hz: the whole band, as the kurtogram shows no impulsive band (kurtosis {:.3})",
+            k.kurtosis
+        ),
         (Some((lo, hi)), Some(k)) => println!(
             "band {lo:.1} .. {hi:.1} Hz from the kurtogram (level {:.1}, kurtosis {:.3})",
             k.level, k.kurtosis
@@ -1183,11 +1189,20 @@ pub struct KurtogramArgs {
 
 fn kurtogram_cmd(a: KurtogramArgs, ctx: &Context) -> Result<(), Failure> {
     let (path, sig) = load(&a.input, ctx)?;
-    let k = envelope::fast_kurtogram(&sig.samples, sig.fs_hz, a.levels)?;
+    let mut k = envelope::fast_kurtogram(&sig.samples, sig.fs_hz, a.levels)?;
     if let Some(p) = &a.plot {
         let title = format!("Fast kurtogram: {} ({})", sig.meta.name, path.display());
         output::write_chart(p, &rotorlab_report::signal_ext::kurtogram_chart(&k, &title))?;
     }
+    // the band `envelope --band auto` demodulates (significance and energy checked)
+    let (auto_band, impulsive) = match envelope::impulsive_band(&k, &sig.samples, sig.fs_hz) {
+        Ok(b) => (b, true),
+        Err((b, w)) => {
+            k.warnings.retain(|x| x.code != "kurtogram_not_impulsive");
+            k.warnings.push(w);
+            (b, false)
+        }
+    };
     ctx.warn(&k.warnings);
     if a.json {
         #[derive(Serialize)]
@@ -1197,6 +1212,8 @@ fn kurtogram_cmd(a: KurtogramArgs, ctx: &Context) -> Result<(), Failure> {
             fs_hz: f64,
             #[serde(flatten)]
             k: &'a envelope::Kurtogram,
+            envelope_band: envelope::KurtogramBand,
+            envelope_band_impulsive: bool,
         }
         return output::print_json(
             "signal kurtogram",
@@ -1205,6 +1222,8 @@ fn kurtogram_cmd(a: KurtogramArgs, ctx: &Context) -> Result<(), Failure> {
                 channel: &sig.meta.name,
                 fs_hz: sig.fs_hz,
                 k: &k,
+                envelope_band: auto_band,
+                envelope_band_impulsive: impulsive,
             },
         );
     }
@@ -1232,6 +1251,18 @@ fn kurtogram_cmd(a: KurtogramArgs, ctx: &Context) -> Result<(), Failure> {
     println!(
         "best band: {:.1} .. {:.1} Hz (centre {:.1} Hz, level {:.2}), kurtosis {:.4}",
         b.low_hz, b.high_hz, b.center_hz, b.level, b.kurtosis
+    );
+    println!(
+        "envelope --band auto: {:.1} .. {:.1} Hz (level {:.2}, kurtosis {:.4}){}",
+        auto_band.low_hz,
+        auto_band.high_hz,
+        auto_band.level,
+        auto_band.kurtosis,
+        if impulsive {
+            ""
+        } else {
+            ", the whole band: no band is impulsive beyond the Gaussian-noise threshold"
+        }
     );
     Ok(())
 }
@@ -1455,7 +1486,12 @@ fn poincare_cmd(a: PoincareArgs, ctx: &Context) -> Result<(), Failure> {
             a.max_period
         ),
     }
-    println!("median return distance per period (relative):");
+    println!(
+        "median return distance per period (relative; tolerance {:.4} = {} + {:.4} for one sample of keyphasor timing):",
+        p.period_tolerance,
+        nonlinear::PERIOD_TOLERANCE,
+        p.period_tolerance - nonlinear::PERIOD_TOLERANCE
+    );
     for (k, d) in p.return_distance.iter().enumerate() {
         println!("  {:>2} rev: {:.4}", k + 1, d);
     }
@@ -1674,7 +1710,7 @@ fn chaos_cmd(a: ChaosArgs, ctx: &Context) -> Result<(), Failure> {
         dimension_method,
         fnn,
         theiler_samples: theiler,
-        lyapunov_exponent_per_s: ly.as_ref().map(|l| l.exponent),
+        lyapunov_exponent_per_s: ly.as_ref().and_then(|l| l.exponent),
         correlation_dimension: cd,
         lyapunov: ly,
         warnings,
@@ -1713,17 +1749,25 @@ fn chaos_cmd(a: ChaosArgs, ctx: &Context) -> Result<(), Failure> {
         None => println!("correlation dimension: not determined (see the warnings)"),
     }
     match &out.lyapunov {
-        Some(l) => println!(
+        Some(nonlinear::Lyapunov {
+            exponent: Some(e),
+            fit_steps,
+            ..
+        }) => println!(
             "largest Lyapunov exponent λ1 = {:.4} 1/s ({:.4} per sample; fit over steps {} .. {}){}",
-            l.exponent,
-            l.exponent / sig.fs_hz,
-            l.fit_steps.0,
-            l.fit_steps.1,
-            if l.exponent > 0.0 && !l.warnings.iter().any(|w| w.code == "no_divergence") {
+            e,
+            e / sig.fs_hz,
+            fit_steps.0,
+            fit_steps.1,
+            if *e > 0.0 {
                 ": positive, sensitive dependence (chaos) if the series is not noise"
             } else {
-                ": no exponential divergence (regular motion)"
+                ""
             }
+        ),
+        Some(l) => println!(
+            "largest Lyapunov exponent: not estimated, no exponential divergence (regular motion, λ1 = 0; the curve's slope over steps {} .. {} is {:.4} 1/s)",
+            l.fit_steps.0, l.fit_steps.1, l.fit_slope
         ),
         None => println!("largest Lyapunov exponent: not determined (see the warnings)"),
     }

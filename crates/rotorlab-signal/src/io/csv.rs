@@ -148,6 +148,18 @@ fn scan(path: &Path, l: &Layout) -> Result<Scan> {
         }
         rows += 1;
     }
+    if rows == 0 {
+        return Err(SignalError::format(
+            path,
+            "no data rows: the file holds a header only",
+        ));
+    }
+    if rows == 1 && l.time_col.is_some() {
+        return Err(SignalError::format(
+            path,
+            "one data row: at least 2 are needed (a signal, and a sample rate from the time column)",
+        ));
+    }
     let mut fs = None;
     if l.time_col.is_some() && rows >= 2 {
         let mean = (tprev - t0) / (rows - 1) as f64;
@@ -233,6 +245,11 @@ pub fn read(path: &Path, channel: Option<&str>, opts: &ReadOptions) -> Result<Si
     while r.read_record(&mut rec).map_err(|e| csv_err(path, e))? {
         let v = parse_num(path, rec.get(col).unwrap_or(""), samples.len() + 1, &name)?;
         samples.push(v);
+    }
+    if let Some(u) = unit.as_deref()
+        && EngUnit::parse(u).is_err()
+    {
+        warnings.push(super::unknown_unit_warning(path, &name, u));
     }
     let mut meta = ChannelMeta::new(
         name,

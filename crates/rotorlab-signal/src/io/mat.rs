@@ -16,8 +16,30 @@ use std::path::Path;
 
 fn load(path: &Path) -> Result<matfile::MatFile> {
     let f = std::fs::File::open(path).map_err(|e| SignalError::io(path, e))?;
-    matfile::MatFile::parse(std::io::BufReader::new(f))
-        .map_err(|e| SignalError::format(path, format!("not a readable MATLAB v5 file: {e:?}")))
+    matfile::MatFile::parse(std::io::BufReader::new(f)).map_err(|e| {
+        SignalError::format(
+            path,
+            format!("not a readable MATLAB v5 file: {}", mat_error(&e)),
+        )
+    })
+}
+
+/// What a `matfile` error means for the user (its Debug form is parser internals).
+fn mat_error(e: &matfile::Error) -> String {
+    match e {
+        matfile::Error::IOError(io) => format!("the file cannot be read ({io})"),
+        // nom's `Err::Incomplete` (not matched by type: nom is not a dependency of ours)
+        matfile::Error::ParseError(p) if format!("{p:?}").starts_with("Incomplete") => {
+            "the file ends inside a data element (truncated?)".into()
+        }
+        matfile::Error::ParseError(_) => {
+            "the data after the 128-byte header are not valid MAT v5 data elements (corrupt file, or not written by MATLAB's v5/v7 format: v7.3 HDF5 and v4 files are not supported)".into()
+        }
+        matfile::Error::ConversionError => {
+            "a numeric array could not be converted to numbers".into()
+        }
+        matfile::Error::InternalError => "the MAT parser failed on this file".into(),
+    }
 }
 
 fn real(d: &NumericData) -> (Vec<f64>, bool) {

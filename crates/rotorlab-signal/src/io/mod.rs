@@ -294,6 +294,24 @@ pub(crate) fn select(path: &Path, channel: Option<&str>, names: &[String]) -> Re
     })
 }
 
+/// The warning `unknown_unit` for a unit label in a file that is not a known engineering unit:
+/// the channel keeps it as a label (kind "other"), so no conversion, integration or severity
+/// assessment can use it. `--units` is refused for such a symbol, so the file path says so too.
+pub(crate) fn unknown_unit_warning(
+    path: &Path,
+    channel: &str,
+    unit: &str,
+) -> rotorlab_core::Warning {
+    rotorlab_core::Warning::new(
+        "unknown_unit",
+        format!(
+            "{}: channel '{channel}' has the unit '{unit}', which is not a known engineering unit ({}); it is kept as a label only: no unit conversion, integration or severity limit applies",
+            path.display(),
+            crate::units::known_symbols().join(", ")
+        ),
+    )
+}
+
 /// Apply the `fs` override of the options to a rate read from the file.
 pub(crate) fn resolve_fs(
     path: &Path,

@@ -204,6 +204,10 @@ pub fn read_channel(
         }
         e => anyhow!("{e}"),
     })?;
+    // an unknown unit label in the file that --units replaced is no longer a concern
+    if sig.meta.unit.kind != rotorlab_signal::units::Kind::Other {
+        sig.warnings.retain(|w| w.code != "unknown_unit");
+    }
     ctx.warn(&sig.warnings);
     Ok(sig)
 }
@@ -310,11 +314,20 @@ pub fn angle_model(
         )
         .into()),
         (Some(k), None) => {
-            let (kp_path, kp_ch) = match split_input(k) {
-                (p, c) if p.exists() => (p, c),
-                _ => (path.to_path_buf(), Some(k.clone())),
+            let opts = read_options(input)?;
+            let kp = match split_input(k) {
+                (p, c) if p.exists() => io::read(&p, c.as_deref(), &opts)?,
+                // FILE:CHANNEL whose file does not exist, unless the whole text names a
+                // channel of the record
+                (p, Some(c)) => io::read(path, Some(k), &opts).map_err(|_| {
+                    anyhow!(
+                        "--keyphasor {k}: the file '{}' does not exist (and '{k}' is not a channel of {}); channel '{c}' cannot be read",
+                        p.display(),
+                        path.display()
+                    )
+                })?,
+                _ => io::read(path, Some(k), &opts)?,
             };
-            let kp = io::read(&kp_path, kp_ch.as_deref(), &read_options(input)?)?;
             let edge = match r.edge.to_ascii_lowercase().as_str() {
                 "rising" | "rise" => Edge::Rising,
                 "falling" | "fall" => Edge::Falling,

@@ -153,6 +153,12 @@ struct ProcessOut<'a> {
     input_overall: Overall,
     overall: Overall,
     output: Option<String>,
+    /// integrate: the part of the record the output levels cover, s (the high-pass settling
+    /// time is left out at both ends), and the levels over the whole record
+    #[serde(skip_serializing_if = "Option::is_none")]
+    overall_interval_s: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    overall_whole_record: Option<Overall>,
     warnings: Vec<rotorlab_core::Warning>,
 }
 
@@ -224,6 +230,12 @@ fn report(a_json: bool, command: &str, out: ProcessOut, ctx: &Context) -> Result
             o.rms, o.zero_peak, o.peak_peak, o.mean
         );
     }
+    if let (Some([a, b]), Some(w)) = (out.overall_interval_s, &out.overall_whole_record) {
+        println!(
+            "output levels over t = {a:.3} .. {b:.3} s: the high-pass settling time is left out at both ends (whole record, with the edge transients: {:.6} RMS, {:.6} 0-pk; {})",
+            w.rms, w.zero_peak, out.units
+        );
+    }
     if let Some(p) = &out.output {
         println!("written to {p}");
     }
@@ -262,6 +274,8 @@ pub fn filter(a: FilterArgs, ctx: &Context) -> Result<(), Failure> {
         input_overall: overall(&sig.samples),
         overall: overall(&out_sig.samples),
         output: a.out.as_ref().map(|p| p.display().to_string()),
+        overall_interval_s: None,
+        overall_whole_record: None,
         warnings: Vec::new(),
     };
     report(a.json, "signal filter", out, ctx)
@@ -307,6 +321,35 @@ pub fn integrate(a: IntegrateArgs, ctx: &Context) -> Result<(), Failure> {
     if let Some(p) = &a.out {
         write_csv(p, &y)?;
     }
+    let integrates = sig
+        .meta
+        .unit
+        .kind
+        .integrations_to(to.kind)
+        .is_some_and(|m| m > 0);
+    let mut warnings = Vec::new();
+    let (out_overall, interval, whole) = if integrates {
+        match convert::settled_range(y.len(), y.fs_hz, hp) {
+            Some((i0, i1)) => (
+                overall(&y.samples[i0..i1]),
+                Some([y.time(i0), y.time(i1 - 1)]),
+                Some(overall(&y.samples)),
+            ),
+            None => {
+                warnings.push(rotorlab_core::Warning::new(
+                    "integration_settling",
+                    format!(
+                        "the record ({:.3} s) is shorter than three settling times of the {hp} Hz high-pass (3 × {:.3} s): the output levels include the edge transients; raise --highpass or use a longer record",
+                        y.len() as f64 / y.fs_hz,
+                        convert::settling_time_s(hp)
+                    ),
+                ));
+                (overall(&y.samples), None, None)
+            }
+        }
+    } else {
+        (overall(&y.samples), None, None)
+    };
     let out = ProcessOut {
         file: path.display().to_string(),
         channel: &sig.meta.name,
@@ -320,9 +363,11 @@ pub fn integrate(a: IntegrateArgs, ctx: &Context) -> Result<(), Failure> {
         input_units: sig.meta.unit.symbol.clone(),
         units: &y.meta.unit.symbol,
         input_overall: overall(&sig.samples),
-        overall: overall(&y.samples),
+        overall: out_overall,
         output: a.out.as_ref().map(|p| p.display().to_string()),
-        warnings: Vec::new(),
+        overall_interval_s: interval,
+        overall_whole_record: whole,
+        warnings,
     };
     report(a.json, "signal integrate", out, ctx)
 }

@@ -180,7 +180,10 @@ pub fn spectrum(a: SpectrumArgs, ctx: &Context) -> Result<(), Failure> {
                     .map_err(|_| anyhow!("--sidebands: count '{c}' is not a whole number"))?,
                 None => 3,
             };
-            s.sidebands(hz("--sidebands", p[0])?, hz("--sidebands", p[1])?, count, 3)
+            let (m, w) =
+                s.sidebands_checked(hz("--sidebands", p[0])?, hz("--sidebands", p[1])?, count, 3);
+            warnings.extend(w);
+            m
         }
     };
     let band = match &a.band {

@@ -1,0 +1,142 @@
+//! Command-line regressions of the QA sweep of the measurement-side commands: inputs are
+//! written by the tests; references are closed forms.
+
+mod common;
+use common::*;
+use serde_json::Value;
+use std::f64::consts::PI;
+use std::fmt::Write;
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// `time,NAME (UNIT)` CSV of `x(t)` at `fs` for `n` samples, plus an optional keyphasor column.
+fn csv(name: &str, header: &str, fs: f64, n: usize, x: impl Fn(f64) -> f64) -> String {
+    let mut s = format!("time,{header}\n");
+    for i in 0..n {
+        let t = i as f64 / fs;
+        writeln!(s, "{t},{:.10}", x(t)).unwrap();
+    }
+    let p = tmp(name);
+    std::fs::write(&p, s).unwrap();
+    p.display().to_string()
+}
+
+/// Finding 3: `signal integrate` of 1 g at 50 Hz + 0.5 g at 160 Hz (10 s, 2560 Hz, periodic) to
+/// µm. The exact displacement has RMS g √(½/ω1⁴ + ⅛/ω2⁴) = 70.343 µm; the printed overall was
+/// 76.93 µm RMS and 438.7 µm 0-pk (edge transients). Now the levels cover the settled part
+/// (2 .. 8 s for the 2 Hz corner) and match within 0.05 % (RMS); the whole-record levels are
+/// reported beside them.
+#[test]
+fn integrate_overall_excludes_edges() {
+    let p = csv("accel.csv", "acc (g)", 2560.0, 25600, |t| {
+        (2.0 * PI * 50.0 * t).cos() + 0.5 * (2.0 * PI * 160.0 * t).sin()
+    });
+    let v = json(&["signal", "integrate", &p, "--to", "um", "--json"]);
+    let g = 9.80665;
+    let (w1, w2) = (2.0 * PI * 50.0, 2.0 * PI * 160.0);
+    let rms = g * 1e6 * (0.5 / w1.powi(4) + 0.125 / w2.powi(4)).sqrt();
+    let got = f(&v["overall"]["rms"]);
+    assert!((got / rms - 1.0).abs() < 5e-4, "{got} vs {rms}");
+    assert!((f(&v["overall_interval_s"][0]) - 2.0).abs() < 1e-3, "{v}");
+    assert!(f(&v["overall_whole_record"]["zero_peak"]) > f(&v["overall"]["zero_peak"]));
+    let (code, out, _) = run(&["signal", "integrate", &p, "--to", "um"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("settling time is left out"), "{out}");
+}
+
+/// Finding 7: the PSD of a velocity is in (mm/s)^2/Hz (text header and JSON), and an unknown
+/// unit in a CSV header is warned about (`--units furlong` is refused).
+#[test]
+fn psd_units_and_unknown_header_unit() {
+    let p = csv("vel.csv", "vel (mm/s)", 1000.0, 4096, |t| {
+        (2.0 * PI * 50.0 * t).sin()
+    });
+    let v = json(&["signal", "psd", &p, "--json"]);
+    assert_eq!(v["units"], "(mm/s)^2/Hz");
+    let (code, out, _) = run(&["signal", "psd", &p]);
+    assert_eq!(code, 0);
+    assert!(out.contains("PSD ((mm/s)^2/Hz)"), "{out}");
+    let q = csv(
+        "furlong.csv",
+        "vel (furlong/fortnight)",
+        1000.0,
+        4096,
+        |t| (2.0 * PI * 50.0 * t).sin(),
+    );
+    let (code, _, err) = run(&["signal", "spectrum", &q]);
+    assert_eq!(code, 0);
+    assert!(err.contains("not a known engineering unit"), "{err}");
+    // finding 10: a 2-sample record is refused by the PSD as by the spectrum
+    let two = tmp("two.csv");
+    std::fs::write(&two, "time,vel (mm/s)\n0,1.0\n0.001,2.0\n").unwrap();
+    let two = two.display().to_string();
+    for op in ["psd", "spectrum"] {
+        let (code, _, err) = run(&["signal", op, &two]);
+        assert_ne!(code, 0, "{op} accepted a 2-sample record");
+        assert!(err.contains("too short"), "{op}: {err}");
+    }
+}
+
+/// Finding 8: `diagnose --record` of a velocity record in in/s (unit from the header) is a
+/// velocity pickup, not an accelerometer; the level is 0.1 in/s 0-pk = 1.796 mm/s RMS.
+#[test]
+fn diagnose_record_sensor_from_header_unit() {
+    let p = csv("ips.csv", "vel (in/s)", 2560.0, 25600, |t| {
+        0.1 * (2.0 * PI * 25.0 * t).cos()
+    });
+    let v = json(&["diagnose", "--record", &p, "--speed", "1500rpm", "--json"]);
+    let s = v.to_string();
+    assert!(s.contains("\"velocity\""), "{s}");
+    assert!(!s.contains("\"accelerometer\""), "{s}");
+}
+
+/// Finding 11: a keyphasor FILE:CHANNEL whose file does not exist says so.
+#[test]
+fn keyphasor_file_not_found() {
+    let p = csv("sig.csv", "vel (mm/s)", 1000.0, 2000, |t| {
+        (2.0 * PI * 25.0 * t).sin()
+    });
+    let (code, _, err) = run(&[
+        "signal",
+        "order-track",
+        &p,
+        "--keyphasor",
+        "missing_file.csv:kp",
+    ]);
+    assert_ne!(code, 0);
+    assert!(err.contains("does not exist"), "{err}");
+}
+
+/// Finding 9: the centreline text table has the attitude-angle column of the JSON.
+#[test]
+fn centerline_table_has_attitude_angle() {
+    let file = format!(
+        "{}:gap_a,gap_b",
+        repo("examples/signal-advanced/runup_gaps.csv")
+    );
+    let args = [
+        "signal",
+        "centerline",
+        &file,
+        "--keyphasor",
+        "keyphasor",
+        "--gap-sensitivity",
+        "200mV/mil",
+        "--rest-gaps=-7.874V,-8.6614V",
+        "--clearance",
+        "100um",
+    ];
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("attitude (deg)"), "{out}");
+    let mut j = args.to_vec();
+    j.push("--json");
+    let v = json(&j);
+    // the last row's attitude angle as printed equals the JSON value (2 decimals)
+    let last = v["points"].as_array().unwrap().last().unwrap();
+    let want = format!("{:.2}", f(&last["attitude_angle_deg"]));
+    let row = out.lines().last().unwrap();
+    assert_eq!(row.split_whitespace().last().unwrap(), want, "{row}");
+}
