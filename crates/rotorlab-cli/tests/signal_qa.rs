@@ -87,9 +87,12 @@ fn diagnose_record_sensor_from_header_unit() {
         0.1 * (2.0 * PI * 25.0 * t).cos()
     });
     let v = json(&["diagnose", "--record", &p, "--speed", "1500rpm", "--json"]);
-    let s = v.to_string();
-    assert!(s.contains("\"velocity\""), "{s}");
-    assert!(!s.contains("\"accelerometer\""), "{s}");
+    let point = &v["points"][0];
+    assert_eq!(point["sensor"], "velocity", "{point}");
+    // 0.1 in/s 0-pk = 2.54 mm/s 0-pk = 1.796 mm/s RMS (a 25 Hz tone, inside the 10–1000 Hz band)
+    let rms = point["records"][0]["levels"]["velocity_rms_mm_s"].as_f64().unwrap();
+    let want = 0.1 * 25.4 / 2f64.sqrt();
+    assert!((rms - want).abs() < 1e-3 * want, "{rms} vs {want}");
 }
 
 /// Finding 11: a keyphasor FILE:CHANNEL whose file does not exist says so.
