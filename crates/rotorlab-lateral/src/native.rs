@@ -16,6 +16,13 @@ use rotorlab_core::units::{Quantity, Value, parse_list, rad_s_to_rpm};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
+/// The most shaft elements a model may have (the sum over all sections, from `elements`,
+/// `max_element_length` or the default one-diameter mesh; component nodes come on top). A
+/// converged model needs tens to a few hundred elements; the limit stops a typo such as
+/// `max_element_length = "1 nm"` before it allocates gigabytes. Documented in
+/// docs/model-format.md § Mesh.
+pub const MAX_SHAFT_ELEMENTS: usize = 100_000;
+
 /// Top level of a model file.
 #[derive(Debug, Clone, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -1464,11 +1471,48 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             )?),
             (None, None) => Some(mesh_max.unwrap_or(od.0.max(od.1))),
         };
-        let n_elements = match (s.elements, max_len) {
-            (Some(n), _) => n,
-            (None, Some(m)) => ((length / m) - 1e-9).ceil().max(1.0) as usize,
-            _ => 1,
+        // the count is checked as a float before anything is allocated: a "1 nm" element
+        // length or `elements = 9223372036854775807` must be an error, not an allocation of
+        // tens of gigabytes
+        let (n_f, count_field) = match (s.elements, max_len) {
+            (Some(n), _) => (n as f64, format!("{f}.elements")),
+            (None, Some(m)) => (
+                ((length / m) - 1e-9).ceil().max(1.0),
+                if s.max_element_length.is_some() {
+                    format!("{f}.max_element_length")
+                } else if mesh_max.is_some() {
+                    "mesh.max_element_length".to_string()
+                } else {
+                    format!("{f}.od")
+                },
+            ),
+            _ => (1.0, format!("{f}.elements")),
         };
+        let so_far = sections
+            .iter()
+            .map(|s: &SectionSpec| s.n_elements)
+            .sum::<usize>();
+        if !n_f.is_finite() || n_f + so_far as f64 > MAX_SHAFT_ELEMENTS as f64 {
+            let what = match (s.elements, max_len) {
+                (Some(n), _) => format!("{n} elements"),
+                (None, Some(m)) => format!(
+                    "element length {m:e} m on a {length} m section gives {n_f:.3e} elements"
+                ),
+                _ => "1 element".to_string(),
+            };
+            return Err(ctx.err(
+                &count_field,
+                format!(
+                    "{what}{}; a model may have at most {MAX_SHAFT_ELEMENTS} shaft elements (use a coarser mesh; a few elements per diameter length is enough)",
+                    if so_far > 0 {
+                        format!(" (with {so_far} in the sections before)")
+                    } else {
+                        String::new()
+                    }
+                ),
+            ));
+        }
+        let n_elements = n_f as usize;
         sections.push(SectionSpec {
             z0: z,
             length,

@@ -466,3 +466,48 @@ fn bad_speed_lists() {
         .to_string();
     assert!(e.contains("-10"), "{e}");
 }
+
+/// An absurd mesh is an input error, found before anything is allocated (QA: "1 nm" on a 1 m
+/// shaft asked for 40 GB and aborted). The count is ceil(L / L_max) (docs/model-format.md): 1 m
+/// at 10 µm is exactly the limit of 100 000 elements and builds; one element more over two
+/// sections is refused, and so are 1e9 elements from "1 nm" and `elements = usize::MAX`.
+#[test]
+fn absurd_meshes_are_refused_before_allocating() {
+    use rotorlab_lateral::native::MAX_SHAFT_ELEMENTS;
+    assert_eq!(MAX_SHAFT_ELEMENTS, 100_000);
+    let m = parse(
+        "[mesh]\nmax_element_length = \"10 um\"\n[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"steel\"\n",
+        "fine.toml",
+    )
+    .unwrap();
+    assert_eq!(m.elements.len(), 100_000);
+    let e = err(
+        "[mesh]\nmax_element_length = \"1 nm\"\n[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"steel\"\n",
+    );
+    assert!(
+        e.contains("bad.toml: mesh.max_element_length")
+            && e.contains("1.000e9 elements")
+            && e.contains("at most 100000"),
+        "{e}"
+    );
+    let e = err(&format!(
+        "{GOOD_SHAFT}[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"steel\"\nelements = {}\n",
+        usize::MAX
+    ));
+    assert!(
+        e.contains("shaft[1].elements") && e.contains(&usize::MAX.to_string()),
+        "{e}"
+    );
+    // 50 000 + 50 001: the second section is named, with the count before it
+    let e = err(
+        "[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"steel\"\nelements = 50000\n[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"steel\"\nelements = 50001\n",
+    );
+    assert!(
+        e.contains("shaft[1].elements") && e.contains("with 50000 in the sections before"),
+        "{e}"
+    );
+    let e = err(
+        "[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"steel\"\nmax_element_length = \"1e-300 m\"\n",
+    );
+    assert!(e.contains("shaft[0].max_element_length"), "{e}");
+}

@@ -9,6 +9,11 @@ use rotorlab_core::Warning;
 use rotorlab_core::units::{Quantity, Value, parse_list};
 use serde::Deserialize;
 
+/// The most shaft elements a train may have (the sum of `elements` x sections over the
+/// distributed-mass shafts; a massless shaft is one). Real trains need a few to a few hundred;
+/// the limit stops a typo before the train is assembled. Documented in docs/torsion.md.
+pub const MAX_ELEMENTS: usize = 100_000;
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawFile {
@@ -427,8 +432,32 @@ fn convert(raw: RawFile, file: &str) -> Result<Train> {
         inertias.push(inertia(r, i, rho_default)?);
     }
     let mut shafts = Vec::new();
+    let mut n_elements = 0usize;
     for (i, r) in raw.shaft.iter().enumerate() {
-        shafts.push(shaft(r, i, g_default, rho_default, &mut warnings)?);
+        let s = shaft(r, i, g_default, rho_default, &mut warnings)?;
+        // checked before the train is assembled (allocated): `elements` times the sections
+        let n = if s.mass == MassModel::Massless {
+            1
+        } else {
+            s.elements.saturating_mul(s.sections.len())
+        };
+        n_elements = n_elements.saturating_add(n);
+        if n_elements > MAX_ELEMENTS {
+            return Err(TorsionError::invalid(
+                format!("shaft '{}'.elements", r.name),
+                format!(
+                    "{} elements per section x {} sections{}; a train may have at most {MAX_ELEMENTS} shaft elements",
+                    s.elements,
+                    s.sections.len(),
+                    if n_elements > n {
+                        format!(" (with {} in the shafts before)", n_elements - n)
+                    } else {
+                        String::new()
+                    }
+                ),
+            ));
+        }
+        shafts.push(s);
     }
     for r in &raw.coupling {
         let f = format!("coupling '{}'", r.name);

@@ -293,3 +293,33 @@ fn requests_the_train_cannot_satisfy() {
         "{e}"
     );
 }
+
+/// A train with an absurd element count is refused before it is assembled (the count is
+/// `elements` x sections, docs/torsion.md): 50 000 x 2 sections is exactly the limit of
+/// 100 000 and builds; a second shaft of one more element, and `elements = usize::MAX`
+/// (which would overflow the count), are refused naming the shaft.
+#[test]
+fn absurd_element_counts() {
+    assert_eq!(rotorlab_torsion::file::MAX_ELEMENTS, 100_000);
+    let two = |n: usize| {
+        format!(
+            "{PAIR}[[shaft]]\nname = \"s\"\nfrom = \"a\"\nto = \"b\"\nshear_modulus = \"80 GPa\"\ndensity = \"7800 kg/m^3\"\nmass = \"lumped\"\nelements = {n}\nsections = [{{ length = \"0.4 m\", od = \"50 mm\" }}, {{ length = \"0.6 m\", od = \"60 mm\" }}]\n"
+        )
+    };
+    let t = parse(&two(50_000), "ok.toml").unwrap();
+    assert_eq!(t.shafts[0].elements * t.shafts[0].sections.len(), 100_000);
+    invalid(
+        &two(usize::MAX),
+        "shaft 's'.elements",
+        &[&usize::MAX.to_string(), "x 2 sections", "at most 100000"],
+    );
+    let three = format!(
+        "{}[[inertia]]\nname = \"c\"\ninertia = 1\n[[shaft]]\nname = \"t\"\nfrom = \"b\"\nto = \"c\"\nshear_modulus = \"80 GPa\"\ndensity = \"7800 kg/m^3\"\nmass = \"lumped\"\nelements = 1\nlength = \"1 m\"\nod = \"50 mm\"\n",
+        two(50_000)
+    );
+    invalid(
+        &three,
+        "shaft 't'.elements",
+        &["with 100000 in the shafts before"],
+    );
+}
