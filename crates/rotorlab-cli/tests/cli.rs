@@ -273,3 +273,39 @@ fn plots_demo_and_linear() {
     let info = json(&["info", &repo("examples/pedestal_rotor.toml"), "--json"]);
     assert_eq!(info["ndof"].as_u64().unwrap(), 4 * 27 + 2 * 2);
 }
+
+/// `convert` into another folder keeps the bearing definition files reachable (QA: the
+/// relative `file =` paths were copied unchanged and `info` on the output failed). The
+/// property: the rewritten reference, read from the output's folder, is the same file as the
+/// original read from the example's folder, and the converted model gives the same modal
+/// frequencies (to 1e-12 relative: the same numbers through the same code).
+#[test]
+fn convert_rebases_bearing_files() {
+    let src = repo("examples/rotor_on_fluid_film_bearings.toml");
+    let out = tmp("convert-rebase/deep/ff.toml");
+    std::fs::create_dir_all(out.parent().unwrap()).unwrap();
+    let (code, _, err) = run(&["convert", &src, out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let written: toml::Value = toml::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let want =
+        std::fs::canonicalize(repo("examples/bearings/plain_two_axial_groove.toml")).unwrap();
+    for b in written["bearings"].as_array().unwrap() {
+        let f = b["bearing"]["file"].as_str().unwrap();
+        assert!(!std::path::Path::new(f).is_absolute(), "{f}");
+        let got = std::fs::canonicalize(out.parent().unwrap().join(f)).unwrap();
+        assert_eq!(got, want, "{f}");
+    }
+    let freqs = |m: &str| -> Vec<f64> {
+        json(&["modal", m, "--modes", "4", "--json"])["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["damped_frequency_hz"].as_f64().unwrap())
+            .collect()
+    };
+    let (a, b) = (freqs(&src), freqs(out.to_str().unwrap()));
+    assert_eq!(a.len(), 4);
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() <= 1e-12 * x.abs().max(1.0), "{a:?} vs {b:?}");
+    }
+}

@@ -591,6 +591,81 @@ pub struct RawBearingFile {
     pub whirl: Option<SpeedsSpec>,
 }
 
+impl RawModel {
+    /// Rewrite every file reference of the model (today: the bearing definition files of
+    /// `bearing = { file = … }`, which are relative to the model file) so that they still
+    /// point at the same files when the model is written to `output_dir` instead of
+    /// `model_dir`. A reference becomes a path relative to `output_dir` (with `/`
+    /// separators) when the two folders share a root, an absolute path otherwise (e.g. another
+    /// drive); an absolute reference is kept. Returns the `(old, new)` pairs that changed.
+    pub fn rebase_file_references(
+        &mut self,
+        model_dir: &std::path::Path,
+        output_dir: &std::path::Path,
+    ) -> Vec<(String, String)> {
+        let mut changed = Vec::new();
+        for b in self.bearings.iter_mut().chain(self.seals.iter_mut()) {
+            if let Some(bf) = &mut b.bearing {
+                let new = rebase_path(&bf.file, model_dir, output_dir);
+                if new != bf.file {
+                    changed.push((std::mem::replace(&mut bf.file, new.clone()), new));
+                }
+            }
+        }
+        changed
+    }
+}
+
+/// An absolute, normalised form of `p`: the canonical path when it exists, otherwise the
+/// absolute path with `.` and `..` removed lexically.
+fn absolute(p: &std::path::Path) -> std::path::PathBuf {
+    use std::path::Component;
+    if let Ok(c) = p.canonicalize() {
+        return c;
+    }
+    let abs = std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    let mut out = std::path::PathBuf::new();
+    for c in abs.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `reference` (relative to `from_dir`, or absolute) as a path relative to `to_dir`.
+fn rebase_path(reference: &str, from_dir: &std::path::Path, to_dir: &std::path::Path) -> String {
+    use std::path::{Component, Path};
+    let r = Path::new(reference);
+    if r.is_absolute() {
+        return reference.to_string();
+    }
+    let target = absolute(&from_dir.join(r));
+    let base = absolute(to_dir);
+    let t: Vec<Component> = target.components().collect();
+    let b: Vec<Component> = base.components().collect();
+    let common = t.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    // no common root (another drive or UNC share): only an absolute path reaches the file
+    let shares_root = t
+        .first()
+        .zip(b.first())
+        .is_some_and(|(x, y)| x == y && matches!(x, Component::RootDir | Component::Prefix(_)));
+    if !shares_root || common == 0 {
+        return target.display().to_string();
+    }
+    let mut parts: Vec<String> = vec!["..".to_string(); b.len() - common];
+    parts.extend(
+        t[common..]
+            .iter()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned()),
+    );
+    parts.join("/")
+}
+
 with_coefficients! {
     /// `[[supports]]`: a mass (pedestal) on its own springs and dampers to ground (or to
     /// another support).

@@ -141,3 +141,40 @@ fn bearing_file_input_errors() {
         "{e}"
     );
 }
+
+/// `convert` writes a model to another folder: a bearing file reference (relative to the
+/// model file) must then name the same file relative to the new folder. Checked lexically on
+/// folders that do not exist (so nothing is canonicalised): from /r/models to /r/out/deep the
+/// file /r/models/bearings/b.toml is ../../models/bearings/b.toml; an absolute reference is
+/// kept; the same folder leaves the reference unchanged.
+#[test]
+fn file_references_are_rebased_for_another_folder() {
+    use rotorlab_lateral::native::RawModel;
+    use std::path::Path;
+    let text = model("", "bearing = { file = \"bearings/b.toml\" }");
+    let abs = "/abs/elsewhere/c.toml";
+    let text = text.replacen(
+        "k = \"1e8 N/m\"",
+        &format!("bearing = {{ file = \"{abs}\" }}"),
+        1,
+    );
+    let mut raw: RawModel = toml::from_str(&text).unwrap();
+    let root = Path::new("/nonexistent-rotorlab-test");
+    let same = raw
+        .clone()
+        .rebase_file_references(&root.join("models"), &root.join("models/./"));
+    assert!(same.is_empty(), "{same:?}");
+    let changed = raw.rebase_file_references(&root.join("models"), &root.join("out/deep"));
+    assert_eq!(
+        changed,
+        vec![(
+            "bearings/b.toml".to_string(),
+            "../../models/bearings/b.toml".to_string()
+        )]
+    );
+    assert_eq!(
+        raw.bearings[0].bearing.as_ref().unwrap().file,
+        "../../models/bearings/b.toml"
+    );
+    assert_eq!(raw.bearings[1].bearing.as_ref().unwrap().file, abs);
+}

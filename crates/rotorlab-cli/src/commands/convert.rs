@@ -18,7 +18,7 @@ pub struct Args {
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let file = a.input.display().to_string();
     let text = std::fs::read_to_string(&a.input).with_context(|| format!("reading {file}"))?;
-    let raw: RawModel = match detect_format(&text) {
+    let mut raw: RawModel = match detect_format(&text) {
         ModelFormat::Ross => {
             let (raw, warnings) = ross::to_native(&text, &file)?;
             ctx.warn(&warnings);
@@ -34,6 +34,12 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     };
     // the converted model must build exactly as the original
     let model = native::build(&raw, &file)?;
+    // file references are relative to the model file: rewrite them for the output's folder
+    let dir_of = |p: &std::path::Path| match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    raw.rebase_file_references(&dir_of(&a.input), &dir_of(&a.output));
     let json = a
         .output
         .extension()
