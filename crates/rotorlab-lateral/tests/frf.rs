@@ -227,3 +227,69 @@ fn frf_bad_input() {
     .to_string();
     assert!(e.contains("strictly increasing"), "{e}");
 }
+
+fn uniform(bearings: &str) -> rotorlab_lateral::RotorModel {
+    parse(
+        &format!(
+            "[elements]\nbeam = \"euler-bernoulli\"\n[[materials]]\nname = \"s\"\nE = \"{E} Pa\"\nnu = 0.3\ndensity = \"7800 kg/m^3\"\n[[shaft]]\nlength = \"1.2 m\"\nod = \"60 mm\"\nmaterial = \"s\"\nelements = 30\n{bearings}"
+        ),
+        "u.toml",
+    )
+    .unwrap()
+}
+
+fn end_receptance(
+    m: &rotorlab_lateral::RotorModel,
+    node: usize,
+    f_hz: &[f64],
+) -> Result<Vec<c64>, String> {
+    let d = Dof {
+        node,
+        direction: Direction::X,
+    };
+    frf(
+        m,
+        &FrfOptions {
+            sweep: Sweep::Fixed { speed_rad_s: 0.0 },
+            frequencies: f_hz.iter().map(|f| 2.0 * PI * f).collect(),
+            inputs: vec![d],
+            outputs: vec![d],
+            kind: FrfKind::Receptance,
+        },
+    )
+    .map(|r| r.pairs[0].h.iter().map(|h| c64::new(h[0], h[1])).collect())
+    .map_err(|e| e.to_string())
+}
+
+/// A free–free shaft's dynamic stiffness at 0 Hz is K, singular (two rigid-body modes per
+/// plane). The factorisation's round-off pivots gave a finite |H| = 3.8e6 m/N with exit 0
+/// (QA); it must be the documented singular-stiffness error. Just above 0 Hz the same shaft is
+/// solved: at 0.5 Hz the end receptance is the rigid-body one, −(1/m + (L/2)²/I_t)/ω²
+/// (translation plus rotation about the centre, I_t = m(L²/12 + R²/4)), to 1e-4 (the flexible modes, first at ~190 Hz, add
+/// ~(0.5/190)² relative). On nearly rigid bearings (1e14 N/m, 1e5 times the shaft stiffness)
+/// the matrix is badly scaled but regular: the static mid-span receptance is L³/(48EI) plus
+/// the mean bearing deflection (F/2)/k_b, to 1e-9 (cubic elements are exact for a point load at a node), with no
+/// false singular error.
+#[test]
+fn singular_dynamic_stiffness_is_an_error() {
+    let free = uniform("");
+    let e = end_receptance(&free, 0, &[0.0, 50.0]).unwrap_err();
+    assert!(e.contains("singular") && e.contains("0.0000 Hz"), "{e}");
+    let mass = 7800.0 * PI * 0.03f64.powi(2) * 1.2;
+    let w = 2.0 * PI * 0.5;
+    let h = end_receptance(&free, 0, &[0.5]).unwrap()[0];
+    // the cross-sections' rotary inertia is included: I_t = m (L²/12 + R²/4)
+    let it = mass * (1.2f64.powi(2) / 12.0 + 0.03f64.powi(2) / 4.0);
+    let want = -(1.0 / mass + 0.6f64.powi(2) / it) / (w * w);
+    assert!(rel(h, c64::new(want, 0.0)) < 1e-4, "{h} vs {want}");
+
+    let kb = 1e14;
+    let stiff = uniform(&format!(
+        "[[bearings]]\nz = \"0 m\"\nk = \"{kb} N/m\"\n[[bearings]]\nz = \"1.2 m\"\nk = \"{kb} N/m\"\n"
+    ));
+    let i = PI * 0.06f64.powi(4) / 64.0;
+    // mid-span deflection: beam plus the mean of the two bearing deflections (each F/2 / kb)
+    let want = 1.2f64.powi(3) / (48.0 * E * i) + 0.5 / kb;
+    let h = end_receptance(&stiff, 15, &[0.0]).unwrap()[0];
+    assert!(rel(h, c64::new(want, 0.0)) < 1e-9, "{h} vs {want}");
+}

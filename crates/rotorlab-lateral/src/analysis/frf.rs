@@ -256,8 +256,12 @@ fn solve_columns(
             };
             warnings.extend(asm.dynamic_stiffness_into(model, speed, w, &mut z)?);
             let what = || format!("harmonic response at {:.4} Hz", rad_s_to_hz(w));
-            lu.factor(&z)
-                .map_err(|e| LateralError::analysis(what(), e))?;
+            lu.factor_checked(
+                &asm.pattern,
+                &z,
+                "the frequency coincides with an undamped natural frequency, or the rotor is free (no bearing holds a rigid-body motion) at 0 Hz",
+            )
+            .map_err(|e| LateralError::analysis(what(), e))?;
             let mut cols = Vec::with_capacity(rhs.len());
             for f in rhs {
                 x.iter_mut().for_each(|v| *v = c64::new(0.0, 0.0));

@@ -244,7 +244,77 @@ impl ComplexSolver {
             ComplexSolver::Sparse(s) => s.solve(rhs),
         }
     }
+
+    /// Factorise and estimate the reciprocal condition number of the matrix; a matrix whose
+    /// estimate is at most [`SINGULAR_RCOND`] is an error ([`CoreError::Singular`]), not a
+    /// factorisation whose round-off pivots give finite but meaningless solutions (a
+    /// free–free rotor at 0 Hz gave |H| = 3.8e6 m/N).
+    ///
+    /// The estimate: the matrix is equilibrated symmetrically, `Â = S A S` with
+    /// `s_i = 1/√(max_j |A_ij|)` (the DOFs mix N/m and N·m/rad), one solve with a fixed
+    /// pseudo-random complex vector `b̂` gives `‖Â⁻¹ b̂‖/‖b̂‖ ≈ ‖Â⁻¹‖`, and
+    /// `rcond = 1 / (max|Â_ij| · ‖Â⁻¹ b̂‖/‖b̂‖)` (docs/numerics.md). Returns the estimate.
+    ///
+    /// [`CoreError::Singular`]: rotorlab_core::CoreError::Singular
+    pub fn factor_checked(
+        &mut self,
+        pattern: &rotorlab_core::sparse::Pattern,
+        values: &[c64],
+        hint: &str,
+    ) -> Result<f64, rotorlab_core::CoreError> {
+        let singular = |rcond: f64| rotorlab_core::CoreError::Singular {
+            what: "dynamic stiffness".into(),
+            hint: format!("{hint} (reciprocal condition estimate {rcond:.1e})"),
+        };
+        let n = pattern.n();
+        let mut row = vec![0.0f64; n];
+        for (r, _, k) in pattern.entries() {
+            row[r] = row[r].max(values[k].norm());
+        }
+        if row.iter().any(|&v| !(v.is_finite() && v > 0.0)) {
+            return Err(singular(0.0));
+        }
+        self.factor(values).map_err(|_| singular(0.0))?;
+        let sqrt_r: Vec<f64> = row.iter().map(|v| v.sqrt()).collect();
+        let mut a_max = 0.0f64;
+        for (r, c, k) in pattern.entries() {
+            a_max = a_max.max(values[k].norm() / (sqrt_r[r] * sqrt_r[c]));
+        }
+        let b_hat: Vec<c64> = (0..n)
+            .map(|i| {
+                c64::new(
+                    1.0 + ((i * 7919) % 13) as f64 / 13.0,
+                    ((i * 104_729) % 11) as f64 / 11.0 - 0.5,
+                )
+            })
+            .collect();
+        let norm = |v: &[c64]| v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let mut x: Vec<c64> = b_hat.iter().zip(&sqrt_r).map(|(b, s)| b * *s).collect();
+        self.solve(&mut x);
+        let y_norm = norm(
+            &x.iter()
+                .zip(&sqrt_r)
+                .map(|(x, s)| x * *s)
+                .collect::<Vec<_>>(),
+        );
+        let growth = a_max * y_norm / norm(&b_hat);
+        let rcond = if growth.is_finite() && growth > 0.0 {
+            1.0 / growth
+        } else {
+            0.0
+        };
+        if rcond <= SINGULAR_RCOND {
+            return Err(singular(rcond));
+        }
+        Ok(rcond)
+    }
 }
+
+/// A dynamic stiffness whose reciprocal condition estimate
+/// ([`ComplexSolver::factor_checked`]) is at most this is singular: its solution is round-off.
+/// Exactly singular matrices give estimates of 1e-16 to 1e-14 after equilibration; a response
+/// amplified 1e12-fold over the static one (damping ratio 5e-13 at resonance) is still solved.
+pub const SINGULAR_RCOND: f64 = 1e-12;
 
 /// Unbalance force vector at speed `w` (rad/s).
 fn unbalance_force(model: &RotorModel, n: usize, opts: &UnbalanceOptions, w: f64) -> Vec<c64> {
@@ -331,7 +401,8 @@ fn solve_one(
     let mut x = f;
     if x.iter().any(|v| v.norm() > 0.0) {
         let what = || format!("unbalance response at {:.1} rpm", rad_s_to_rpm(w));
-        lu.factor(z)
+        let hint = "the speed coincides with an undamped natural frequency";
+        lu.factor_checked(&asm.pattern, z, hint)
             .map_err(|e| LateralError::analysis(what(), e))?;
         lu.solve(&mut x);
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
@@ -339,7 +410,7 @@ fn solve_one(
                 what(),
                 rotorlab_core::CoreError::Singular {
                     what: "dynamic stiffness".into(),
-                    hint: "the speed coincides with an undamped natural frequency".into(),
+                    hint: hint.into(),
                 },
             ));
         }
