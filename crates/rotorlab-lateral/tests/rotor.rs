@@ -511,3 +511,201 @@ fn absurd_meshes_are_refused_before_allocating() {
     );
     assert!(e.contains("shaft[0].max_element_length"), "{e}");
 }
+
+/// A rigid rotor on negative springs (static divergence). A disk of mass m, I_t, I_p at the
+/// middle of a massless, nearly rigid shaft on two bearings k < 0 at ±l: in each plane the
+/// translation has λ = ±√(−2k/m) and the tilt λ = ±√(−2kl²/I_t), real (closed form); spinning
+/// at Ω the tilt roots become λ = ±√(−2kl²/I_t − (I_pΩ/2I_t)²) ± i I_pΩ/(2I_t) (a diverging
+/// motion that precesses slowly, hence `negatively_damped` with ζ near −1), the translation
+/// stays real. Checked to 1e-5 relative (the shaft, 1e6 times stiffer than
+/// |2k| in bending, changes the rates by ~4e-7; the density 1e-9 kg/m³ by nothing
+/// measurable). The undamped problem must list the ω² < 0 modes as growth rates, not as
+/// natural frequencies (QA: they were printed as 372 Hz "natural frequencies").
+#[test]
+fn rigid_rotor_on_negative_springs_diverges() {
+    let (m, it, ip, k, l): (f64, f64, f64, f64, f64) = (100.0, 5.0, 8.0, -1e5, 0.5);
+    let text = format!(
+        r#"
+[elements]
+beam = "euler-bernoulli"
+[[materials]]
+name = "rigid"
+E = "1e15 Pa"
+nu = 0.3
+density = "1e-9 kg/m^3"
+[[shaft]]
+length = "1 m"
+od = "100 mm"
+material = "rigid"
+elements = 2
+[[disks]]
+z = "0.5 m"
+mass = "{m} kg"
+ip = "{ip} kg*m^2"
+it = "{it} kg*m^2"
+[[bearings]]
+z = "0 m"
+k = "{k} N/m"
+[[bearings]]
+z = "1 m"
+k = "{k} N/m"
+"#
+    );
+    let model = parse(&text, "neg.toml").unwrap();
+    let a_t = (-2.0 * k / m).sqrt(); // 44.72 1/s
+    let a_c = (-2.0 * k * l * l / it).sqrt(); // 100 1/s
+    let close = |x: f64, want: f64| (x - want).abs() <= 1e-5 * want.abs().max(1.0);
+    // the near-massless shaft DOFs have roots ~5e9 1/s: a case for the dense solver, which
+    // gives all roots; the shift-invert solver is checked on a real shaft below
+    for method in [rotorlab_lateral::analysis::solve::Method::Dense] {
+        let opts = ModalOptions {
+            n_modes: 8,
+            method,
+            undamped: true,
+        };
+        let r = modal(&model, 0.0, &opts).unwrap();
+        // 8 real roots ±a_t, ±a_c in two planes: 4 diverging, 4 decaying
+        let mut up: Vec<f64> = r
+            .modes
+            .iter()
+            .filter(|x| x.category == Category::NonOscillatoryUnstable)
+            .map(|x| x.eigenvalue[0])
+            .collect();
+        up.sort_by(f64::total_cmp);
+        assert_eq!(
+            up.len(),
+            4,
+            "{method:?}: {:?}",
+            r.modes.iter().map(|x| x.eigenvalue).collect::<Vec<_>>()
+        );
+        for (x, want) in up.iter().zip([a_t, a_t, a_c, a_c]) {
+            assert!(close(*x, want), "{method:?}: {x} vs {want}");
+        }
+        let n_down = r
+            .modes
+            .iter()
+            .filter(|x| {
+                x.category == Category::Overdamped
+                    && (close(-x.eigenvalue[0], a_t) || close(-x.eigenvalue[0], a_c))
+            })
+            .count();
+        assert_eq!(n_down, 4, "{method:?}");
+        let div = r.undamped_divergence_rates_1_s.clone().unwrap();
+        assert_eq!(div.len(), 4, "{method:?}: {div:?}");
+        for (x, want) in div.iter().zip([a_t, a_t, a_c, a_c]) {
+            assert!(close(*x, want), "{method:?}: {x} vs {want}");
+        }
+        let und = r.undamped_natural_frequencies_hz.clone().unwrap();
+        assert!(
+            und.iter().all(|f| *f > 1e3),
+            "{method:?}: no ω² < 0 mode among the natural frequencies: {und:?}"
+        );
+        assert!(r.warnings.iter().any(|w| w.code == "static_divergence"));
+    }
+    // spinning: the tilt roots precess at I_p Ω / (2 I_t)
+    let w = 100.0;
+    let r = modal(
+        &model,
+        w,
+        &ModalOptions {
+            n_modes: 24,
+            method: rotorlab_lateral::analysis::solve::Method::Dense,
+            undamped: false,
+        },
+    )
+    .unwrap();
+    let (re, im) = (
+        (a_c * a_c - (ip * w / (2.0 * it)).powi(2)).sqrt(),
+        ip * w / (2.0 * it),
+    );
+    let growing: Vec<[f64; 2]> = r
+        .modes
+        .iter()
+        // (the near-massless shaft DOFs add roots of ~1e9 1/s)
+        .filter(|x| x.eigenvalue[0] > 0.0 && x.eigenvalue[0].hypot(x.eigenvalue[1]) < 1e4)
+        .map(|x| x.eigenvalue)
+        .collect();
+    // the translation twice (real roots, one per plane) and the tilt once: its conjugate
+    // (the other plane's combination) is the lower member of the pair
+    assert_eq!(growing.len(), 3, "{growing:?}");
+    let tilt: Vec<&[f64; 2]> = growing.iter().filter(|e| e[1] > 1.0).collect();
+    assert_eq!(tilt.len(), 1, "{growing:?}");
+    for e in tilt {
+        assert!(close(e[0], re) && close(e[1], im), "{e:?} vs {re} + {im}i");
+    }
+    assert_eq!(
+        growing
+            .iter()
+            .filter(|e| e[1] == 0.0 && close(e[0], a_t))
+            .count(),
+        2,
+        "{growing:?}"
+    );
+}
+
+/// Without damping and gyroscopics the roots of M λ² + K are symmetric, λ and −λ: a static
+/// divergence gives the real pair ±a, and two identical planes give each pair twice. The QA
+/// model (a 1 m, 50 mm steel shaft on two −10 MN/m bearings) lost one member of a double real
+/// root (a conjugate pair split by rounding, whose lower member was dropped), so it listed
+/// one +372 Hz root too few and a 378 Hz one instead. Both solvers must now give, among the
+/// 12 lowest roots, the 8 real ones as ±a pairs, twice each, and agree to 1e-8.
+#[test]
+fn divergence_roots_come_in_plus_minus_pairs() {
+    use rotorlab_lateral::analysis::solve::Method;
+    let text = format!(
+        "{GOOD_SHAFT}[[bearings]]\nz = \"0 m\"\nk = \"-10 MN/m\"\n[[bearings]]\nz = \"1 m\"\nk = \"-10 MN/m\"\n"
+    );
+    let model = parse(&text, "negk.toml").unwrap();
+    let mut sets = Vec::new();
+    for method in [Method::Dense, Method::ShiftInvert] {
+        let r = modal(
+            &model,
+            0.0,
+            &ModalOptions {
+                n_modes: 12,
+                method,
+                undamped: true,
+            },
+        )
+        .unwrap();
+        let mut real: Vec<f64> = r
+            .modes
+            .iter()
+            .filter(|x| x.eigenvalue[1] == 0.0)
+            .map(|x| x.eigenvalue[0])
+            .collect();
+        real.sort_by(f64::total_cmp);
+        assert_eq!(real.len(), 8, "{method:?}: {real:?}");
+        let n = real.len();
+        for i in 0..n {
+            // sorted: the i-th from below mirrors the i-th from above
+            assert!(
+                (real[i] + real[n - 1 - i]).abs() <= 1e-8 * real[i].abs(),
+                "{method:?}: {real:?}"
+            );
+        }
+        for i in (0..n).step_by(2) {
+            assert!(
+                (real[i] - real[i + 1]).abs() <= 1e-8 * real[i].abs(),
+                "{method:?}: {real:?}"
+            );
+        }
+        assert_eq!(
+            r.modes
+                .iter()
+                .filter(|x| x.category == Category::NonOscillatoryUnstable)
+                .count(),
+            4
+        );
+        // two modes per plane diverge: each listed once, twice over
+        let div = r.undamped_divergence_rates_1_s.clone().unwrap();
+        assert_eq!(div.len(), 4, "{method:?}: {div:?}");
+        for (d, x) in div.iter().zip(&real[4..]) {
+            assert!((d - x).abs() <= 1e-8 * x, "{div:?} vs {real:?}");
+        }
+        sets.push(real);
+    }
+    for (a, b) in sets[0].iter().zip(&sets[1]) {
+        assert!((a - b).abs() <= 1e-8 * a.abs(), "{sets:?}");
+    }
+}

@@ -86,6 +86,17 @@ pub fn print_table(r: &ModalResult) {
             list.join(", ")
         );
     }
+    if let Some(d) = r
+        .undamped_divergence_rates_1_s
+        .as_ref()
+        .filter(|d| !d.is_empty())
+    {
+        let list: Vec<String> = d.iter().map(|f| format!("{f:.4}")).collect();
+        println!(
+            "static divergence (K, M only; omega^2 < 0, growth rate sqrt(-omega^2) in 1/s): {}",
+            list.join(", ")
+        );
+    }
     if let Some(w) = &r.whirl_iteration {
         println!(
             "frequency-dependent supports: every root iterated to its own whirl frequency ({} eigen-solutions at most per root, tolerance {:.0e}{})",

@@ -209,9 +209,23 @@ pub(crate) fn refined_shift(pairs: &[EigenPair], sigma: f64) -> Option<f64> {
     (l > 100.0 * sigma.abs()).then_some(-0.25 * l)
 }
 
+/// A conjugate pair `a ± iε` with `|ε| ≤ NEAR_REAL_PAIR · |λ|` is a double real root split by
+/// rounding (the real Schur form of a double real eigenvalue, e.g. static divergence in two
+/// identical planes, gives ε ~ √(machine ε)·|a|): both members are roots.
+pub const NEAR_REAL_PAIR: f64 = 1e-6;
+
 /// Convert roots to the conventional set: drop the member of each conjugate pair with ω_d < 0,
-/// keep real roots once, and sort by |λ| ascending (ties by ω_d).
+/// keep real roots once, and sort by |λ| ascending (ties by ω_d). A root with
+/// `|ω_d| ≤ NEAR_REAL_PAIR · |λ|` is made real and kept whatever the sign of ω_d: a double
+/// real root that rounding split into a conjugate pair keeps both its members (dropping the
+/// lower one lost one of two divergence roots).
 pub(crate) fn keep_upper(mut pairs: Vec<EigenPair>) -> Vec<EigenPair> {
+    for p in pairs.iter_mut() {
+        let mag = p.lambda.norm();
+        if mag > 0.0 && p.lambda.im.abs() <= NEAR_REAL_PAIR * mag {
+            p.lambda.im = 0.0;
+        }
+    }
     pairs.retain(|p| p.lambda.im >= 0.0 && p.lambda.re.is_finite() && p.lambda.im.is_finite());
     pairs.sort_by(|a, b| {
         a.lambda

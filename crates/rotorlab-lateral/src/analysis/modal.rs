@@ -98,6 +98,11 @@ pub struct ModalResult {
     /// undamped natural frequencies of `K_s u = ω² M u` at this speed (K_s the symmetric part
     /// of the stiffness, C and G ignored), Hz
     pub undamped_natural_frequencies_hz: Option<Vec<f64>>,
+    /// modes of `K_s u = ω² M u` with ω² < 0 (static divergence, e.g. negative bearing
+    /// stiffness): not natural frequencies, so not in `undamped_natural_frequencies_hz`; each
+    /// listed once by its growth rate `√(−ω²)`, 1/s (motion `e^{+√(−ω²) t}`), ascending. Empty
+    /// when K_s is positive semi-definite; `None` when the undamped problem was not solved.
+    pub undamped_divergence_rates_1_s: Option<Vec<f64>>,
     /// eigen-solver used
     pub method: Method,
     /// number of DOFs
@@ -347,7 +352,7 @@ pub fn modal_with(
     let (mut modes, w) = build_modes(model, &roots.pairs, scale);
     modes.truncate(opts.n_modes);
     warnings.extend(w);
-    let undamped = if opts.undamped {
+    let (undamped, divergence) = if opts.undamped {
         let (ks, nonsym) = symmetric_part(asm, &sm.k);
         if nonsym {
             warnings.push(Warning::new(
@@ -378,23 +383,39 @@ pub fn modal_with(
             }
             whirl_iteration = whirl_iteration.map(|s: WhirlIteration| s.merge(summary));
         }
-        // one value per rigid-body mode, like the damped roots
+        // one value per rigid-body mode, like the damped roots. Without C and G the roots are
+        // λ = ±iω for ω² > 0 and the real pair λ = ±√(−ω²) for ω² < 0: a real root is a
+        // diverging (or its mirror, decaying) static motion, not a natural frequency
         let uscale = root_scale(asm, &sm, &u.pairs);
-        let mut f: Vec<f64> = classify_all(u.pairs, uscale, &Tolerances::default())
-            .into_iter()
-            .map(|(p, c)| {
-                if c == Category::RigidBody {
-                    0.0
-                } else {
-                    rad_s_to_hz(p.lambda.norm())
-                }
-            })
-            .collect();
+        let mut f: Vec<f64> = Vec::new();
+        let mut div: Vec<f64> = Vec::new();
+        for (p, c) in classify_all(u.pairs, uscale, &Tolerances::default()) {
+            match c {
+                Category::RigidBody => f.push(0.0),
+                Category::NonOscillatoryUnstable => div.push(p.lambda.re),
+                Category::Overdamped => {}
+                _ => f.push(rad_s_to_hz(p.lambda.norm())),
+            }
+        }
         f.sort_by(|a, b| a.total_cmp(b));
         f.truncate(opts.n_modes);
-        Some(f)
+        div.sort_by(|a, b| a.total_cmp(b));
+        if !div.is_empty() {
+            warnings.push(Warning::new(
+                "static_divergence",
+                format!(
+                    "the stiffness has {} negative eigenvalue(s) (ω² < 0) among the lowest undamped modes: the rotor diverges statically on its supports (e.g. a negative bearing stiffness); they are not natural frequencies and are listed as growth rates √(−ω²) = {} 1/s; among the damped roots they are real positive roots (non_oscillatory_unstable) or, with gyroscopics, growing roots with a slow precession",
+                    div.len(),
+                    div.iter()
+                        .map(|r| format!("{r:.4}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
+        (Some(f), Some(div))
     } else {
-        None
+        (None, None)
     };
     Ok(ModalResult {
         model: model.name.clone(),
@@ -402,6 +423,7 @@ pub fn modal_with(
         speed_rpm: rad_s_to_rpm(speed),
         modes,
         undamped_natural_frequencies_hz: undamped,
+        undamped_divergence_rates_1_s: divergence,
         method: roots.method,
         ndof: asm.ndof,
         backward_error: roots.backward_error,
