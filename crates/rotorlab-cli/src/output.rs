@@ -25,11 +25,28 @@ impl Context {
 }
 
 /// A result as one JSON object, with the tool version and the command added.
+///
+/// The warnings of the models read by [`load`] (e.g. `implausible_geometry`, `bearing_file`)
+/// are added to the object's `warnings` (created when the result has none), after its own.
 pub fn json_string<T: serde::Serialize>(command: &str, value: &T) -> Result<String, Failure> {
     let mut v = serde_json::to_value(value)?;
     if let serde_json::Value::Object(map) = &mut v {
         map.insert("rotorlab_version".into(), env!("CARGO_PKG_VERSION").into());
         map.insert("command".into(), command.into());
+        let loaded = MODEL_WARNINGS.lock().map(|w| w.clone()).unwrap_or_default();
+        if !loaded.is_empty() {
+            let list = map
+                .entry("warnings")
+                .or_insert_with(|| serde_json::Value::Array(Vec::new()));
+            if let serde_json::Value::Array(list) = list {
+                for w in loaded {
+                    let w = serde_json::to_value(&w)?;
+                    if !list.contains(&w) {
+                        list.push(w);
+                    }
+                }
+            }
+        }
     }
     Ok(serde_json::to_string_pretty(&v)?)
 }
@@ -155,5 +172,16 @@ pub fn load(ctx: &Context, path: &Path) -> Result<rotorlab_lateral::RotorModel, 
         rotorlab_bearings::table_for_rotor_whirl(p, w, a, s, f).map_err(|e| e.to_string())
     })?;
     ctx.warn(&m.warnings);
+    remember_model_warnings(&m.warnings);
     Ok(m)
+}
+
+/// Warnings of the models read in this run, added to the JSON output by [`json_string`].
+static MODEL_WARNINGS: std::sync::Mutex<Vec<Warning>> = std::sync::Mutex::new(Vec::new());
+
+/// Keep a model's warnings for the JSON output.
+pub fn remember_model_warnings(warnings: &[Warning]) {
+    if let Ok(mut w) = MODEL_WARNINGS.lock() {
+        w.extend(warnings.iter().cloned());
+    }
 }

@@ -309,3 +309,23 @@ fn convert_rebases_bearing_files() {
         assert!((x - y).abs() <= 1e-12 * x.abs().max(1.0), "{a:?} vs {b:?}");
     }
 }
+
+/// A model's own warnings (here `implausible_geometry` for `od = "50"`, a 50 m shaft) reach
+/// the JSON `warnings` of the analysis, not only stderr.
+#[test]
+fn model_warnings_reach_the_json() {
+    let p = tmp("bare50.toml");
+    std::fs::write(
+        &p,
+        "[[shaft]]\nlength = \"1 m\"\nod = \"50\"\nmaterial = \"steel\"\n[[bearings]]\nz = \"0 m\"\nk = \"10 MN/m\"\n[[bearings]]\nz = \"1 m\"\nk = \"10 MN/m\"\n",
+    )
+    .unwrap();
+    let v = json(&["modal", p.to_str().unwrap(), "--speed", "0rpm", "--json"]);
+    let n = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["code"] == "implausible_geometry")
+        .count();
+    assert_eq!(n, 3, "{}", v["warnings"]);
+}

@@ -1668,6 +1668,19 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             .expect("every element lies in a section");
         elements.extend(s.elements_between(e, w[0], w[1]));
     }
+    // (length, largest outer diameter) of each mesh element, for the plausibility warnings
+    // (layers with their own formulation are separate elements on the same nodes)
+    let mut by_left: std::collections::BTreeMap<usize, (f64, f64)> = Default::default();
+    for e in &elements {
+        let d = e
+            .layers
+            .iter()
+            .map(|l| l.od.0.max(l.od.1))
+            .fold(0.0, f64::max);
+        let x = by_left.entry(e.left).or_insert((e.length, 0.0));
+        x.1 = x.1.max(d);
+    }
+    let elements_ref: Vec<(f64, f64)> = by_left.into_values().collect();
     let n_shaft = nodes_z.len();
     let node_at =
         |node: Option<usize>, zv: &Option<Value>, field: &str| -> Result<usize, LateralError> {
@@ -2094,9 +2107,69 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         analysis,
         design,
         bearing_files,
-        warnings: Vec::new(),
+        warnings: plausibility(&sections, &elements_ref, total, file),
     })
 }
+
+/// Geometry that is valid but almost certainly a unit slip (a bare number is metres:
+/// `od = "50"` is a 50 m shaft) or a mesh that is numerically doubtful: warnings
+/// `implausible_geometry` (docs/model-format.md § Plausibility warnings). Never an error.
+fn plausibility(
+    sections: &[SectionSpec],
+    elements: &[(f64, f64)],
+    total: f64,
+    file: &str,
+) -> Vec<rotorlab_core::Warning> {
+    let mut w = Vec::new();
+    let warn =
+        |m: String| rotorlab_core::Warning::new("implausible_geometry", format!("{file}: {m}"));
+    let od_max = |s: &SectionSpec| {
+        std::iter::once(s.od.0.max(s.od.1))
+            .chain(s.layers.iter().map(|l| l.layer.od.0.max(l.layer.od.1)))
+            .fold(0.0, f64::max)
+    };
+    if let Some((i, d)) = sections
+        .iter()
+        .map(od_max)
+        .enumerate()
+        .find(|(_, d)| *d > PLAUSIBLE_MAX_DIAMETER)
+    {
+        w.push(warn(format!(
+            "shaft[{i}]: outer diameter {d} m is above {PLAUSIBLE_MAX_DIAMETER} m; a bare number is metres (write e.g. \"50 mm\")"
+        )));
+    }
+    let d_all = sections.iter().map(od_max).fold(0.0, f64::max);
+    if d_all > PLAUSIBLE_DIAMETER_OVER_LENGTH * total {
+        w.push(warn(format!(
+            "the largest outer diameter, {d_all} m, is more than {PLAUSIBLE_DIAMETER_OVER_LENGTH} times the rotor length {total} m: beam elements model slender shafts (check the units of od and length)"
+        )));
+    }
+    let short: Vec<&(f64, f64)> = elements
+        .iter()
+        .filter(|(len, d)| *d > PLAUSIBLE_ELEMENT_SLENDERNESS * len * (1.0 + 1e-9))
+        .collect();
+    if let Some(worst) = short
+        .iter()
+        .max_by(|a, b| (a.1 / a.0).total_cmp(&(b.1 / b.0)))
+    {
+        w.push(warn(format!(
+            "{} of {} elements are shorter than 1/{PLAUSIBLE_ELEMENT_SLENDERNESS} of their diameter (worst: {:.3e} m long, {} m diameter): such elements add no accuracy and lose digits to round-off; use max_element_length of the order of the diameter",
+            short.len(),
+            elements.len(),
+            worst.0,
+            worst.1
+        )));
+    }
+    w
+}
+
+/// [`plausibility`]: an outer diameter above this (m) is warned about.
+pub const PLAUSIBLE_MAX_DIAMETER: f64 = 10.0;
+/// [`plausibility`]: a largest diameter above this many rotor lengths is warned about.
+pub const PLAUSIBLE_DIAMETER_OVER_LENGTH: f64 = 2.0;
+/// [`plausibility`]: an element whose diameter exceeds this many times its length is warned
+/// about.
+pub const PLAUSIBLE_ELEMENT_SLENDERNESS: f64 = 20.0;
 
 /// Resolves a component's `node` or `z` to a shaft node.
 type NodeAt<'a> = dyn Fn(Option<usize>, &Option<Value>, &str) -> Result<usize, LateralError> + 'a;

@@ -709,3 +709,36 @@ fn divergence_roots_come_in_plus_minus_pairs() {
         assert!((a - b).abs() <= 1e-8 * a.abs(), "{sets:?}");
     }
 }
+
+/// Plausibility warnings (never errors): `od = "50"` is a 50 m shaft (a bare number is
+/// metres): above 10 m and 50 times the 1 m length. Elements shorter than 1/20 of their
+/// diameter: a 50 mm shaft meshed at 2 mm (d/L = 25) is warned about, at 2.5 mm (d/L = 20,
+/// the limit) it is not. A normal shaft gives no warning.
+#[test]
+fn implausible_geometry_is_warned_about() {
+    let codes = |text: &str| -> Vec<String> {
+        parse(text, "p.toml")
+            .unwrap()
+            .warnings
+            .iter()
+            .map(|w| {
+                assert_eq!(w.code, "implausible_geometry");
+                w.message.clone()
+            })
+            .collect()
+    };
+    assert!(codes(GOOD_SHAFT).is_empty());
+    let w = codes("[[shaft]]\nlength = \"1 m\"\nod = \"50\"\nmaterial = \"steel\"\n");
+    assert_eq!(w.len(), 3, "{w:?}");
+    assert!(w[0].contains("shaft[0]") && w[0].contains("50 m") && w[0].contains("10 m"));
+    assert!(w[1].contains("more than 2 times the rotor length 1 m"));
+    let mesh = |l: &str| {
+        codes(&format!(
+            "[mesh]\nmax_element_length = \"{l}\"\n{GOOD_SHAFT}"
+        ))
+    };
+    let w = mesh("2 mm");
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("500 of 500 elements"), "{w:?}");
+    assert!(mesh("2.5 mm").is_empty());
+}

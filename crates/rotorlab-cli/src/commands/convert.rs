@@ -34,6 +34,7 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     };
     // the converted model must build exactly as the original
     let model = native::build(&raw, &file)?;
+    ctx.warn(&model.warnings);
     // file references are relative to the model file: rewrite them for the output's folder
     let dir_of = |p: &std::path::Path| match p.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
