@@ -80,13 +80,48 @@ impl BearingError {
     }
 }
 
-/// Check that every `(value, field)` is a finite number > 0.
+/// A bearing kind (or any noun) with its indefinite article: "an active magnetic bearing".
+pub fn with_article(noun: &str) -> String {
+    let an = noun.starts_with(['a', 'e', 'i', 'o', 'u']);
+    format!("{} {noun}", if an { "an" } else { "a" })
+}
+
+/// The SI unit in which a definition file's field is held, for error messages.
+fn si_unit(field: &str) -> &'static str {
+    let last = field.rsplit('.').next().unwrap_or(field);
+    match last {
+        "viscosity_40C" | "viscosity_100C" => " m^2/s",
+        "viscosity" => " Pa*s",
+        "density" => " kg/m^3",
+        "youngs_modulus" => " Pa",
+        "pole_area" => " m^2",
+        "sensor_gain" => " V/m",
+        "amplifier_gain" => " A/V",
+        "lowpass" | "derivative_cutoff" => " rad/s",
+        "mass" => " kg",
+        "turns" => "",
+        _ if last.contains("radius")
+            || last.contains("length")
+            || last.contains("clearance")
+            || last.contains("diameter")
+            || last.contains("gap")
+            || last.contains("pitch")
+            || last.contains("height") =>
+        {
+            " m"
+        }
+        _ => "",
+    }
+}
+
+/// Check that every `(value, field)` is a finite number > 0; the message gives the value in
+/// its SI unit ("clearance: 0 m must be a finite number > 0").
 pub(crate) fn check_positive(fields: &[(f64, &str)]) -> Result<(), BearingError> {
     for &(v, name) in fields {
         if !(v.is_finite() && v > 0.0) {
             return Err(BearingError::invalid(
                 name,
-                format!("{v} must be a finite number > 0"),
+                format!("{v}{} must be a finite number > 0", si_unit(name)),
             ));
         }
     }
@@ -116,7 +151,10 @@ pub(crate) fn check_operating(load_n: f64, omega: f64) -> Result<(), BearingErro
     if !(omega.is_finite() && omega > 0.0) {
         return Err(BearingError::invalid(
             "speed",
-            format!("{omega} rad/s: a hydrodynamic bearing needs a speed > 0 to carry load"),
+            format!(
+                "{} rpm ({omega} rad/s): a hydrodynamic bearing needs a speed > 0 to carry load",
+                rotorlab_core::units::rad_s_to_rpm(omega)
+            ),
         ));
     }
     Ok(())
@@ -547,8 +585,8 @@ pub fn whirl_table(
         _ => Err(BearingError::invalid(
             "whirl",
             format!(
-                "the coefficients of a {} do not depend on the whirl frequency",
-                def.kind()
+                "the coefficients of {} do not depend on the whirl frequency",
+                with_article(def.kind())
             ),
         )),
     }

@@ -128,7 +128,24 @@ pub fn speed(flag: &str, text: &str) -> Result<f64, Failure> {
 
 /// Parse a `--speeds` list.
 pub fn speeds(flag: &str, text: &str) -> Result<Vec<f64>, Failure> {
-    units::parse_list(text, Quantity::AngularSpeed).map_err(|e| anyhow!("{flag}: {e}").into())
+    let v = units::parse_list(text, Quantity::AngularSpeed).map_err(|e| anyhow!("{flag}: {e}"))?;
+    // checked here, where the text is known, so that the message is in rpm, not rad/s
+    if let Some(w) = v.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        let rpm = units::rad_s_to_rpm(*w);
+        return Err(anyhow!(
+            "{flag}: speed {} rpm in '{text}' is not a finite non-negative speed (spin is about +z; give magnitudes)",
+            format_g(rpm)
+        )
+        .into());
+    }
+    Ok(v)
+}
+
+/// A number with at most 9 significant digits, trailing zeros dropped (-5.000000000000001 →
+/// "-5").
+pub fn format_g(x: f64) -> String {
+    let s = format!("{:.*e}", 8, x);
+    s.parse::<f64>().map_or(s, |v| v.to_string())
 }
 
 /// The speed list of a sweep: `--speeds` if given, else the model's `[analysis] speeds`, else

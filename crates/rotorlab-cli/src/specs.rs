@@ -14,13 +14,19 @@ pub fn angle(flag: &str, text: &str) -> Result<f64> {
     if t.is_empty() {
         bail!("{flag}: the angle is empty; give degrees such as 45 or 45deg");
     }
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v.to_radians()),
+    let rad = match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => v.to_radians(),
         Ok(_) => bail!("{flag}: angle '{t}' is not a finite number"),
         Err(_) => units::parse(t, Quantity::Angle).map_err(|e| {
             anyhow!("{flag}: angle '{t}' is not a number of degrees or an angle with a unit ({e})")
-        }),
+        })?,
+    };
+    // as `balance` (rotorlab-balance vector.rs): beyond a full turn is a typing error
+    let deg = rad.to_degrees();
+    if deg.abs() > 360.0 + 1e-9 {
+        bail!("{flag}: angle {deg} deg ('{t}') is outside -360..360 deg");
     }
+    Ok(rad)
 }
 
 /// Parse a node number.

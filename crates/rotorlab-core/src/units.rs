@@ -259,6 +259,15 @@ impl Quantity {
     }
 }
 
+impl Quantity {
+    /// The name with its indefinite article: "an angle", "a stiffness".
+    pub fn with_article(self) -> String {
+        let n = self.name();
+        let an = n.starts_with(['a', 'e', 'i', 'o', 'u']);
+        format!("{} {n}", if an { "an" } else { "a" })
+    }
+}
+
 impl fmt::Display for Quantity {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
@@ -269,7 +278,7 @@ impl fmt::Display for Quantity {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum UnitError {
     /// The text does not start with a number.
-    #[error("'{input}' is not a number with a unit (expected a {quantity}, e.g. \"{example}\")")]
+    #[error("'{input}' is not a number with a unit (expected {}, e.g. \"{example}\")", .quantity.with_article())]
     NotANumber {
         /// the text given
         input: String,
@@ -285,7 +294,7 @@ pub enum UnitError {
         input: String,
     },
     /// A unit symbol is not known.
-    #[error("unknown unit '{unit}' in '{input}' (a {quantity} takes units such as {examples})")]
+    #[error("unknown unit '{unit}' in '{input}' ({} takes units such as {examples})", .quantity.with_article())]
     UnknownUnit {
         /// the text given
         input: String,
@@ -297,7 +306,7 @@ pub enum UnitError {
         examples: &'static str,
     },
     /// The unit is valid but has the wrong dimension.
-    #[error("'{input}' is not a {quantity} (use units such as {examples})")]
+    #[error("'{input}' is not {} (use units such as {examples})", .quantity.with_article())]
     WrongDimension {
         /// the text given
         input: String,
@@ -307,7 +316,7 @@ pub enum UnitError {
         examples: &'static str,
     },
     /// No unit was given where one is required.
-    #[error("'{input}' has no unit; a {quantity} needs one of: {examples}")]
+    #[error("'{input}' has no unit; {} needs one of: {examples}", .quantity.with_article())]
     MissingUnit {
         /// the text given
         input: String,
@@ -697,8 +706,8 @@ impl Value {
                     return Err(crate::CoreError::invalid(
                         field,
                         format!(
-                            "{v} has no unit; a {} needs one of: {} (write e.g. \"{v} {}\")",
-                            q.name(),
+                            "{v} has no unit; {} needs one of: {} (write e.g. \"{v} {}\")",
+                            q.with_article(),
                             q.examples(),
                             q.examples().split(',').next().unwrap_or("").trim()
                         ),
@@ -837,6 +846,25 @@ pub fn parse_list(input: &str, q: Quantity) -> Result<Vec<f64>, ListError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// "an angle", "an acceleration", "an unbalance", but "a stiffness" (QA: "is not a
+    /// acceleration", "expected a angle").
+    #[test]
+    fn articles() {
+        assert_eq!(Quantity::Angle.with_article(), "an angle");
+        assert_eq!(Quantity::Acceleration.with_article(), "an acceleration");
+        assert_eq!(
+            Quantity::Unbalance.with_article(),
+            "an unbalance (mass times radius)"
+        );
+        assert_eq!(Quantity::Stiffness.with_article(), "a stiffness");
+        let e = parse("up", Quantity::Angle).unwrap_err().to_string();
+        assert!(e.contains("expected an angle"), "{e}");
+        let e = parse("9.81 rpm", Quantity::Acceleration)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("is not an acceleration"), "{e}");
+    }
     use approx::assert_relative_eq;
 
     #[test]

@@ -1365,16 +1365,25 @@ fn coefficient_model(
 
 /// Parse a native model from TOML or JSON text; `file` names the source in errors.
 pub fn parse(text: &str, file: &str) -> Result<RotorModel, LateralError> {
+    // serde's "expected usize" (e.g. `node = -1`) in the words of the model
+    let counts = |e: &str| {
+        if e.contains("expected usize") {
+            "\nnode numbers (and element counts) are whole numbers from 0; `rotorlab info MODEL` lists the nodes"
+        } else {
+            ""
+        }
+    };
     let raw: RawModel = if text.trim_start().starts_with('{') {
         serde_json::from_str(text).map_err(|e| LateralError::Parse {
             file: file.to_string(),
-            message: format!("not a valid model file: {e}"),
+            message: format!("not a valid model file: {e}{}", counts(&e.to_string())),
         })?
     } else {
         toml::from_str(text).map_err(|e| LateralError::Parse {
             file: file.to_string(),
             message: format!(
-                "not a valid model file: {e}{}",
+                "not a valid model file: {e}{}{}",
+                counts(&e.to_string()),
                 rotorlab_core::input_kind::hint(text, rotorlab_core::input_kind::InputKind::Rotor)
             ),
         })?

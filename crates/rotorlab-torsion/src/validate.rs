@@ -410,9 +410,18 @@ impl Topology {
                 ),
             ));
         }
+        let names: Vec<&str> = train
+            .inertias
+            .iter()
+            .map(|x| x.name.as_str())
+            .chain(train.shafts.iter().map(|x| x.name.as_str()))
+            .collect();
         Err(TorsionError::invalid(
             field,
-            format!("'{name}' is not an inertia, shaft or coupling of the train"),
+            format!(
+                "'{name}' is not an inertia, shaft or coupling of the train; the train has: {}",
+                names.join(", ")
+            ),
         ))
     }
 }

@@ -275,7 +275,11 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
             }
             _ => "its orbit is given by eccentricity_ratio",
         };
-        return Err(anyhow!("--load: a {} takes no load ({why})", def.kind()).into());
+        return Err(anyhow!(
+            "--load: {} takes no load ({why})",
+            rotorlab_bearings::with_article(def.kind())
+        )
+        .into());
     }
     let frame = LoadFrame::from_angle(specs::angle("--load-angle", &a.load_angle)?);
     let pts = def
@@ -450,8 +454,8 @@ fn whirl_points(
 ) -> Result<Vec<WhirlPoint>, Failure> {
     if !rotorlab_bearings::is_frequency_dependent(def) {
         return Err(anyhow!(
-            "--whirl: the coefficients of a {} do not depend on the whirl frequency (they are given at each speed)",
-            def.kind()
+            "--whirl: the coefficients of {} do not depend on the whirl frequency (they are given at each speed)",
+            rotorlab_bearings::with_article(def.kind())
         )
         .into());
     }

@@ -34,8 +34,8 @@ pub struct Args {
     /// with --synchronous these are the rotor speeds
     #[arg(long)]
     pub frequencies: String,
-    /// Rotor speed (default 0 rpm); ignored with --synchronous
-    #[arg(long)]
+    /// Rotor speed (default 0 rpm); not with --synchronous
+    #[arg(long, conflicts_with = "synchronous")]
     pub speed: Option<String>,
     /// Excitation synchronous with the rotor: frequency = speed at every point
     #[arg(long)]

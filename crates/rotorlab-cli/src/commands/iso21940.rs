@@ -20,7 +20,7 @@ pub struct Args {
     #[arg(long)]
     pub speed: String,
     /// Rotor mass (e.g. 100kg); or give --model
-    #[arg(long)]
+    #[arg(long, conflicts_with = "model")]
     pub mass: Option<String>,
     /// Rotor model: its mass (and centre of mass for --planes)
     #[arg(long)]
@@ -93,6 +93,13 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
                 .into());
             }
             nodes.push(n);
+        }
+        if nodes[0] == nodes[1] {
+            return Err(anyhow!(
+                "--planes: the two correction planes coincide (both at node {}); give two different shaft nodes",
+                nodes[0]
+            )
+            .into());
         }
         let z = m.mass_center();
         zc = Some(z);

@@ -64,7 +64,11 @@ fn gravity(a: &Args) -> Result<[f64; 2], Failure> {
         "+y" | "y" => std::f64::consts::FRAC_PI_2,
         "-x" => std::f64::consts::PI,
         "+x" | "x" => 0.0,
-        other => specs::angle("--gravity-direction", other)?,
+        other => specs::angle("--gravity-direction", other).map_err(|_| {
+            anyhow!(
+                "--gravity-direction: '{other}' is not a direction; give -y (default), +y, -x, +x or an angle from +x towards +y (e.g. -90deg)"
+            )
+        })?,
     };
     // exact zeros for the axis directions
     let (s, c) = ang.sin_cos();

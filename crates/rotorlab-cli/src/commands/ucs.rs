@@ -70,8 +70,13 @@ pub fn stiffness_list(text: &str) -> Result<Vec<f64>, Failure> {
 
 pub fn print_table(r: &UcsResult) {
     println!(
-        "Undamped critical speed map of {} ({:?} synchronous whirl)",
-        r.model, r.whirl
+        "Undamped critical speed map of {} ({})",
+        r.model,
+        match r.whirl {
+            UcsWhirl::Forward => "forward synchronous whirl",
+            UcsWhirl::Backward => "backward synchronous whirl",
+            UcsWhirl::None => "no gyroscopic effect",
+        }
     );
     print!("{:>14}", "k (N/m)");
     for m in &r.modes {

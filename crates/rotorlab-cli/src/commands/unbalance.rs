@@ -4,7 +4,7 @@ use crate::Failure;
 use crate::output::{self, Context};
 use crate::specs;
 use anyhow::{Context as _, anyhow};
-use rotorlab_core::units::{Quantity, rpm_to_rad_s};
+use rotorlab_core::units::{Quantity, rad_s_to_rpm as rpm_of, rpm_to_rad_s};
 use rotorlab_lateral::RotorModel;
 use rotorlab_lateral::analysis::response::{
     Amplitude, MomentUnbalance, Probe, Unbalance, UnbalanceOptions, UnbalanceResult,
@@ -291,6 +291,26 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let model = output::load(ctx, &a.model)?;
     let speeds = output::sweep_speeds(&a.speeds, &model, "0rpm..10000rpm:201")?;
     let opts = unbalance_options(&a, &model)?;
+    // --at is checked before the analysis: a speed outside the sweep has no orbit or shape
+    let at_checked = match &a.at {
+        Some(s) => {
+            let at = output::speed("--at", s)?;
+            let (lo, hi) = speeds
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(l, h), w| (l.min(*w), h.max(*w)));
+            let tol = 1e-9 * hi.max(1.0);
+            if at < lo - tol || at > hi + tol {
+                return Err(anyhow!(
+                    "--at: {s} is outside the computed speeds ({:.1} to {:.1} rpm); give a speed within --speeds",
+                    rpm_of(lo),
+                    rpm_of(hi)
+                )
+                .into());
+            }
+            Some(at)
+        }
+        None => None,
+    };
     let r = unbalance_response(&model, &speeds, &opts)?;
     ctx.warn(&r.warnings);
     if a.json {
@@ -317,7 +337,7 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     }
     if a.orbit.is_some() || a.shape.is_some() {
         let at = match &a.at {
-            Some(s) => output::speed("--at", s)?,
+            Some(_) => at_checked.expect("checked before the analysis"),
             None => r
                 .probes
                 .iter()
