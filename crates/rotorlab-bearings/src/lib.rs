@@ -255,6 +255,10 @@ pub struct OperatingPoint {
     pub speed_rpm: f64,
     /// rotor (or whirl) speed, rad/s
     pub speed_rad_s: f64,
+    /// squeeze-film dampers: the whirl frequency of the orbit, Hz (the same value as
+    /// `speed_rad_s`; a damper does not spin); absent otherwise
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub whirl_hz: Option<f64>,
     /// load, N (`null` for a damper)
     pub load_n: Option<f64>,
     /// eccentricity ratio e/c (for a damper: the orbit radius over the clearance)
@@ -331,6 +335,7 @@ impl OperatingPoint {
         OperatingPoint {
             speed_rpm: omega * 30.0 / std::f64::consts::PI,
             speed_rad_s: omega,
+            whirl_hz: None,
             load_n: None,
             eccentricity_ratio: 0.0,
             attitude_angle_deg: None,

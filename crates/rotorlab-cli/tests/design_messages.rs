@@ -146,3 +146,31 @@ fn conflicting_and_out_of_range_flags() {
     assert!(!out.contains("None"), "{out}");
 }
 
+/// A squeeze-film damper's points are whirl frequencies: 50 Hz is `whirl_hz` 50 (and, as
+/// before, `speed_rpm` 3000 = 50 × 60), and the text column is "whirl Hz", not "rpm".
+#[test]
+fn damper_points_are_whirl_frequencies() {
+    let d = repo("examples/bearings/sfd_short_cavitated.toml");
+    let v = json(&["bearing", &d, "--speeds", "50Hz,100Hz", "--json"]);
+    let p = v["points"].as_array().unwrap();
+    assert_eq!(p[0]["whirl_hz"].as_f64().unwrap(), 50.0);
+    assert!((p[1]["whirl_hz"].as_f64().unwrap() - 100.0).abs() < 1e-12);
+    assert!((p[0]["speed_rpm"].as_f64().unwrap() - 3000.0).abs() < 1e-9);
+    let (code, out, _) = run(&["bearing", &d, "--speeds", "50Hz"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("whirl Hz") && out.contains("     50.0"),
+        "{out}"
+    );
+    // a journal bearing has no whirl_hz
+    let j = json(&[
+        "bearing",
+        &repo("examples/bearings/short_friswell_p181.toml"),
+        "--speeds",
+        "3000rpm",
+        "--load",
+        "1kN",
+        "--json",
+    ]);
+    assert!(j["points"][0].get("whirl_hz").is_none());
+}

@@ -88,9 +88,12 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
     } else {
         println!("coefficients in the {FRAME}");
     }
+    // a damper's points are whirl frequencies, not rotor speeds
+    let damper = pts.iter().any(|p| p.whirl_hz.is_some());
+    let first = if damper { "whirl Hz" } else { "rpm" };
     println!(
         "{:>9}  {:>7}  {:>8}  {:>9}  {:>9}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}",
-        "rpm",
+        first,
         "ecc",
         "att deg",
         "Sommerf.",
@@ -107,7 +110,7 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
     for p in pts {
         println!(
             "{:>9.1}  {:>7}  {:>8}  {:>9}  {:>9}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}",
-            p.speed_rpm,
+            p.whirl_hz.unwrap_or(p.speed_rpm),
             if film {
                 format!("{:.4}", p.eccentricity_ratio)
             } else {
