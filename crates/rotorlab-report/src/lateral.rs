@@ -25,6 +25,11 @@ const BACKWARD: Color = Color {
     g: 39,
     b: 40,
 };
+/// Campbell excitation lines n×Ω: thin and black, so that they differ from the thick grey
+/// whirl-style legend entries (and from the viridis / palette mode lines) in colour and width,
+/// not only in dash.
+const EXCITATION: Color = Color { r: 0, g: 0, b: 0 };
+const EXCITATION_WIDTH: f64 = 1.0;
 
 fn dash_of(w: Option<Whirl>) -> Dash {
     match w {
@@ -36,7 +41,8 @@ fn dash_of(w: Option<Whirl>) -> Dash {
 
 /// Campbell diagram: damped natural frequency (Hz) of each tracked line against speed (rpm),
 /// each line coloured by its log decrement (colour bar) and drawn solid for forward, dashed for
-/// backward and dotted for mixed/undefined whirl; excitation lines n×Ω in grey; critical speeds
+/// backward and dotted for mixed/undefined whirl (legend entries thick grey); excitation lines
+/// n×Ω thin black (1X solid, 2X dashed, further orders dotted); critical speeds
 /// marked and labelled in rpm.
 pub fn campbell_chart(r: &CampbellResult) -> Chart {
     let logs: Vec<f64> = r
@@ -93,9 +99,17 @@ pub fn campbell_chart(r: &CampbellResult) -> Chart {
     for (k, order) in r.orders.iter().enumerate() {
         // frequency (Hz) = order × speed (rpm) / 60
         let pts = vec![(smin, order * smin / 60.0), (smax, order * smax / 60.0)];
-        chart = chart.with_series(Series::new(pts).named(format!("{order}X")).with_style(
-            Style::line(GREY).with_dash(if k == 0 { Dash::Dashed } else { Dash::Dotted }),
-        ));
+        chart = chart.with_series(
+            Series::new(pts).named(format!("{order}X")).with_style(
+                Style::line(EXCITATION)
+                    .with_width(EXCITATION_WIDTH)
+                    .with_dash(match k {
+                        0 => Dash::Solid,
+                        1 => Dash::Dashed,
+                        _ => Dash::Dotted,
+                    }),
+            ),
+        );
     }
     for (li, line) in r.modes.iter().enumerate() {
         let pts: Vec<(f64, f64)> = r
