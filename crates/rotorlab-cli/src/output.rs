@@ -25,11 +25,28 @@ impl Context {
 }
 
 /// A result as one JSON object, with the tool version and the command added.
+///
+/// The warnings of the models read by [`load`] (e.g. `implausible_geometry`, `bearing_file`)
+/// are added to the object's `warnings` (created when the result has none), after its own.
 pub fn json_string<T: serde::Serialize>(command: &str, value: &T) -> Result<String, Failure> {
     let mut v = serde_json::to_value(value)?;
     if let serde_json::Value::Object(map) = &mut v {
         map.insert("rotorlab_version".into(), env!("CARGO_PKG_VERSION").into());
         map.insert("command".into(), command.into());
+        let loaded = MODEL_WARNINGS.lock().map(|w| w.clone()).unwrap_or_default();
+        if !loaded.is_empty() {
+            let list = map
+                .entry("warnings")
+                .or_insert_with(|| serde_json::Value::Array(Vec::new()));
+            if let serde_json::Value::Array(list) = list {
+                for w in loaded {
+                    let w = serde_json::to_value(&w)?;
+                    if !list.contains(&w) {
+                        list.push(w);
+                    }
+                }
+            }
+        }
     }
     Ok(serde_json::to_string_pretty(&v)?)
 }
@@ -111,7 +128,24 @@ pub fn speed(flag: &str, text: &str) -> Result<f64, Failure> {
 
 /// Parse a `--speeds` list.
 pub fn speeds(flag: &str, text: &str) -> Result<Vec<f64>, Failure> {
-    units::parse_list(text, Quantity::AngularSpeed).map_err(|e| anyhow!("{flag}: {e}").into())
+    let v = units::parse_list(text, Quantity::AngularSpeed).map_err(|e| anyhow!("{flag}: {e}"))?;
+    // checked here, where the text is known, so that the message is in rpm, not rad/s
+    if let Some(w) = v.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        let rpm = units::rad_s_to_rpm(*w);
+        return Err(anyhow!(
+            "{flag}: speed {} rpm in '{text}' is not a finite non-negative speed (spin is about +z; give magnitudes)",
+            format_g(rpm)
+        )
+        .into());
+    }
+    Ok(v)
+}
+
+/// A number with at most 9 significant digits, trailing zeros dropped (-5.000000000000001 →
+/// "-5").
+pub fn format_g(x: f64) -> String {
+    let s = format!("{:.*e}", 8, x);
+    s.parse::<f64>().map_or(s, |v| v.to_string())
 }
 
 /// The speed list of a sweep: `--speeds` if given, else the model's `[analysis] speeds`, else
@@ -155,5 +189,16 @@ pub fn load(ctx: &Context, path: &Path) -> Result<rotorlab_lateral::RotorModel, 
         rotorlab_bearings::table_for_rotor_whirl(p, w, a, s, f).map_err(|e| e.to_string())
     })?;
     ctx.warn(&m.warnings);
+    remember_model_warnings(&m.warnings);
     Ok(m)
+}
+
+/// Warnings of the models read in this run, added to the JSON output by [`json_string`].
+static MODEL_WARNINGS: std::sync::Mutex<Vec<Warning>> = std::sync::Mutex::new(Vec::new());
+
+/// Keep a model's warnings for the JSON output.
+pub fn remember_model_warnings(warnings: &[Warning]) {
+    if let Ok(mut w) = MODEL_WARNINGS.lock() {
+        w.extend(warnings.iter().cloned());
+    }
 }

@@ -16,6 +16,13 @@ use rotorlab_core::units::{Quantity, Value, parse_list, rad_s_to_rpm};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
+/// The most shaft elements a model may have (the sum over all sections, from `elements`,
+/// `max_element_length` or the default one-diameter mesh; component nodes come on top). A
+/// converged model needs tens to a few hundred elements; the limit stops a typo such as
+/// `max_element_length = "1 nm"` before it allocates gigabytes. Documented in
+/// docs/model-format.md § Mesh.
+pub const MAX_SHAFT_ELEMENTS: usize = 100_000;
+
 /// Top level of a model file.
 #[derive(Debug, Clone, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -582,6 +589,81 @@ pub struct RawBearingFile {
     /// pads), e.g. "0Hz..400Hz:41"
     #[serde(skip_serializing_if = "Option::is_none")]
     pub whirl: Option<SpeedsSpec>,
+}
+
+impl RawModel {
+    /// Rewrite every file reference of the model (today: the bearing definition files of
+    /// `bearing = { file = … }`, which are relative to the model file) so that they still
+    /// point at the same files when the model is written to `output_dir` instead of
+    /// `model_dir`. A reference becomes a path relative to `output_dir` (with `/`
+    /// separators) when the two folders share a root, an absolute path otherwise (e.g. another
+    /// drive); an absolute reference is kept. Returns the `(old, new)` pairs that changed.
+    pub fn rebase_file_references(
+        &mut self,
+        model_dir: &std::path::Path,
+        output_dir: &std::path::Path,
+    ) -> Vec<(String, String)> {
+        let mut changed = Vec::new();
+        for b in self.bearings.iter_mut().chain(self.seals.iter_mut()) {
+            if let Some(bf) = &mut b.bearing {
+                let new = rebase_path(&bf.file, model_dir, output_dir);
+                if new != bf.file {
+                    changed.push((std::mem::replace(&mut bf.file, new.clone()), new));
+                }
+            }
+        }
+        changed
+    }
+}
+
+/// An absolute, normalised form of `p`: the canonical path when it exists, otherwise the
+/// absolute path with `.` and `..` removed lexically.
+fn absolute(p: &std::path::Path) -> std::path::PathBuf {
+    use std::path::Component;
+    if let Ok(c) = p.canonicalize() {
+        return c;
+    }
+    let abs = std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    let mut out = std::path::PathBuf::new();
+    for c in abs.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `reference` (relative to `from_dir`, or absolute) as a path relative to `to_dir`.
+fn rebase_path(reference: &str, from_dir: &std::path::Path, to_dir: &std::path::Path) -> String {
+    use std::path::{Component, Path};
+    let r = Path::new(reference);
+    if r.is_absolute() {
+        return reference.to_string();
+    }
+    let target = absolute(&from_dir.join(r));
+    let base = absolute(to_dir);
+    let t: Vec<Component> = target.components().collect();
+    let b: Vec<Component> = base.components().collect();
+    let common = t.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    // no common root (another drive or UNC share): only an absolute path reaches the file
+    let shares_root = t
+        .first()
+        .zip(b.first())
+        .is_some_and(|(x, y)| x == y && matches!(x, Component::RootDir | Component::Prefix(_)));
+    if !shares_root || common == 0 {
+        return target.display().to_string();
+    }
+    let mut parts: Vec<String> = vec!["..".to_string(); b.len() - common];
+    parts.extend(
+        t[common..]
+            .iter()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned()),
+    );
+    parts.join("/")
 }
 
 with_coefficients! {
@@ -1283,16 +1365,25 @@ fn coefficient_model(
 
 /// Parse a native model from TOML or JSON text; `file` names the source in errors.
 pub fn parse(text: &str, file: &str) -> Result<RotorModel, LateralError> {
+    // serde's "expected usize" (e.g. `node = -1`) in the words of the model
+    let counts = |e: &str| {
+        if e.contains("expected usize") {
+            "\nnode numbers (and element counts) are whole numbers from 0; `rotorlab info MODEL` lists the nodes"
+        } else {
+            ""
+        }
+    };
     let raw: RawModel = if text.trim_start().starts_with('{') {
         serde_json::from_str(text).map_err(|e| LateralError::Parse {
             file: file.to_string(),
-            message: format!("not a valid model file: {e}"),
+            message: format!("not a valid model file: {e}{}", counts(&e.to_string())),
         })?
     } else {
         toml::from_str(text).map_err(|e| LateralError::Parse {
             file: file.to_string(),
             message: format!(
-                "not a valid model file: {e}{}",
+                "not a valid model file: {e}{}{}",
+                counts(&e.to_string()),
                 rotorlab_core::input_kind::hint(text, rotorlab_core::input_kind::InputKind::Rotor)
             ),
         })?
@@ -1464,11 +1555,48 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             )?),
             (None, None) => Some(mesh_max.unwrap_or(od.0.max(od.1))),
         };
-        let n_elements = match (s.elements, max_len) {
-            (Some(n), _) => n,
-            (None, Some(m)) => ((length / m) - 1e-9).ceil().max(1.0) as usize,
-            _ => 1,
+        // the count is checked as a float before anything is allocated: a "1 nm" element
+        // length or `elements = 9223372036854775807` must be an error, not an allocation of
+        // tens of gigabytes
+        let (n_f, count_field) = match (s.elements, max_len) {
+            (Some(n), _) => (n as f64, format!("{f}.elements")),
+            (None, Some(m)) => (
+                ((length / m) - 1e-9).ceil().max(1.0),
+                if s.max_element_length.is_some() {
+                    format!("{f}.max_element_length")
+                } else if mesh_max.is_some() {
+                    "mesh.max_element_length".to_string()
+                } else {
+                    format!("{f}.od")
+                },
+            ),
+            _ => (1.0, format!("{f}.elements")),
         };
+        let so_far = sections
+            .iter()
+            .map(|s: &SectionSpec| s.n_elements)
+            .sum::<usize>();
+        if !n_f.is_finite() || n_f + so_far as f64 > MAX_SHAFT_ELEMENTS as f64 {
+            let what = match (s.elements, max_len) {
+                (Some(n), _) => format!("{n} elements"),
+                (None, Some(m)) => format!(
+                    "element length {m:e} m on a {length} m section gives {n_f:.3e} elements"
+                ),
+                _ => "1 element".to_string(),
+            };
+            return Err(ctx.err(
+                &count_field,
+                format!(
+                    "{what}{}; a model may have at most {MAX_SHAFT_ELEMENTS} shaft elements (use a coarser mesh; a few elements per diameter length is enough)",
+                    if so_far > 0 {
+                        format!(" (with {so_far} in the sections before)")
+                    } else {
+                        String::new()
+                    }
+                ),
+            ));
+        }
+        let n_elements = n_f as usize;
         sections.push(SectionSpec {
             z0: z,
             length,
@@ -1549,6 +1677,19 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             .expect("every element lies in a section");
         elements.extend(s.elements_between(e, w[0], w[1]));
     }
+    // (length, largest outer diameter) of each mesh element, for the plausibility warnings
+    // (layers with their own formulation are separate elements on the same nodes)
+    let mut by_left: std::collections::BTreeMap<usize, (f64, f64)> = Default::default();
+    for e in &elements {
+        let d = e
+            .layers
+            .iter()
+            .map(|l| l.od.0.max(l.od.1))
+            .fold(0.0, f64::max);
+        let x = by_left.entry(e.left).or_insert((e.length, 0.0));
+        x.1 = x.1.max(d);
+    }
+    let elements_ref: Vec<(f64, f64)> = by_left.into_values().collect();
     let n_shaft = nodes_z.len();
     let node_at =
         |node: Option<usize>, zv: &Option<Value>, field: &str| -> Result<usize, LateralError> {
@@ -1975,9 +2116,69 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         analysis,
         design,
         bearing_files,
-        warnings: Vec::new(),
+        warnings: plausibility(&sections, &elements_ref, total, file),
     })
 }
+
+/// Geometry that is valid but almost certainly a unit slip (a bare number is metres:
+/// `od = "50"` is a 50 m shaft) or a mesh that is numerically doubtful: warnings
+/// `implausible_geometry` (docs/model-format.md § Plausibility warnings). Never an error.
+fn plausibility(
+    sections: &[SectionSpec],
+    elements: &[(f64, f64)],
+    total: f64,
+    file: &str,
+) -> Vec<rotorlab_core::Warning> {
+    let mut w = Vec::new();
+    let warn =
+        |m: String| rotorlab_core::Warning::new("implausible_geometry", format!("{file}: {m}"));
+    let od_max = |s: &SectionSpec| {
+        std::iter::once(s.od.0.max(s.od.1))
+            .chain(s.layers.iter().map(|l| l.layer.od.0.max(l.layer.od.1)))
+            .fold(0.0, f64::max)
+    };
+    if let Some((i, d)) = sections
+        .iter()
+        .map(od_max)
+        .enumerate()
+        .find(|(_, d)| *d > PLAUSIBLE_MAX_DIAMETER)
+    {
+        w.push(warn(format!(
+            "shaft[{i}]: outer diameter {d} m is above {PLAUSIBLE_MAX_DIAMETER} m; a bare number is metres (write e.g. \"50 mm\")"
+        )));
+    }
+    let d_all = sections.iter().map(od_max).fold(0.0, f64::max);
+    if d_all > PLAUSIBLE_DIAMETER_OVER_LENGTH * total {
+        w.push(warn(format!(
+            "the largest outer diameter, {d_all} m, is more than {PLAUSIBLE_DIAMETER_OVER_LENGTH} times the rotor length {total} m: beam elements model slender shafts (check the units of od and length)"
+        )));
+    }
+    let short: Vec<&(f64, f64)> = elements
+        .iter()
+        .filter(|(len, d)| *d > PLAUSIBLE_ELEMENT_SLENDERNESS * len * (1.0 + 1e-9))
+        .collect();
+    if let Some(worst) = short
+        .iter()
+        .max_by(|a, b| (a.1 / a.0).total_cmp(&(b.1 / b.0)))
+    {
+        w.push(warn(format!(
+            "{} of {} elements are shorter than 1/{PLAUSIBLE_ELEMENT_SLENDERNESS} of their diameter (worst: {:.3e} m long, {} m diameter): such elements add no accuracy and lose digits to round-off; use max_element_length of the order of the diameter",
+            short.len(),
+            elements.len(),
+            worst.0,
+            worst.1
+        )));
+    }
+    w
+}
+
+/// [`plausibility`]: an outer diameter above this (m) is warned about.
+pub const PLAUSIBLE_MAX_DIAMETER: f64 = 10.0;
+/// [`plausibility`]: a largest diameter above this many rotor lengths is warned about.
+pub const PLAUSIBLE_DIAMETER_OVER_LENGTH: f64 = 2.0;
+/// [`plausibility`]: an element whose diameter exceeds this many times its length is warned
+/// about.
+pub const PLAUSIBLE_ELEMENT_SLENDERNESS: f64 = 20.0;
 
 /// Resolves a component's `node` or `z` to a shaft node.
 type NodeAt<'a> = dyn Fn(Option<usize>, &Option<Value>, &str) -> Result<usize, LateralError> + 'a;

@@ -88,9 +88,12 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
     } else {
         println!("coefficients in the {FRAME}");
     }
+    // a damper's points are whirl frequencies, not rotor speeds
+    let damper = pts.iter().any(|p| p.whirl_hz.is_some());
+    let first = if damper { "whirl Hz" } else { "rpm" };
     println!(
         "{:>9}  {:>7}  {:>8}  {:>9}  {:>9}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}",
-        "rpm",
+        first,
         "ecc",
         "att deg",
         "Sommerf.",
@@ -107,7 +110,7 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
     for p in pts {
         println!(
             "{:>9.1}  {:>7}  {:>8}  {:>9}  {:>9}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}",
-            p.speed_rpm,
+            p.whirl_hz.unwrap_or(p.speed_rpm),
             if film {
                 format!("{:.4}", p.eccentricity_ratio)
             } else {
@@ -275,7 +278,11 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
             }
             _ => "its orbit is given by eccentricity_ratio",
         };
-        return Err(anyhow!("--load: a {} takes no load ({why})", def.kind()).into());
+        return Err(anyhow!(
+            "--load: {} takes no load ({why})",
+            rotorlab_bearings::with_article(def.kind())
+        )
+        .into());
     }
     let frame = LoadFrame::from_angle(specs::angle("--load-angle", &a.load_angle)?);
     let pts = def
@@ -450,8 +457,8 @@ fn whirl_points(
 ) -> Result<Vec<WhirlPoint>, Failure> {
     if !rotorlab_bearings::is_frequency_dependent(def) {
         return Err(anyhow!(
-            "--whirl: the coefficients of a {} do not depend on the whirl frequency (they are given at each speed)",
-            def.kind()
+            "--whirl: the coefficients of {} do not depend on the whirl frequency (they are given at each speed)",
+            rotorlab_bearings::with_article(def.kind())
         )
         .into());
     }
