@@ -90,7 +90,9 @@ fn diagnose_record_sensor_from_header_unit() {
     let point = &v["points"][0];
     assert_eq!(point["sensor"], "velocity", "{point}");
     // 0.1 in/s 0-pk = 2.54 mm/s 0-pk = 1.796 mm/s RMS (a 25 Hz tone, inside the 10–1000 Hz band)
-    let rms = point["records"][0]["levels"]["velocity_rms_mm_s"].as_f64().unwrap();
+    let rms = point["records"][0]["levels"]["velocity_rms_mm_s"]
+        .as_f64()
+        .unwrap();
     let want = 0.1 * 25.4 / 2f64.sqrt();
     assert!((rms - want).abs() < 1e-3 * want, "{rms} vs {want}");
 }
