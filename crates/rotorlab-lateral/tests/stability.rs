@@ -327,3 +327,61 @@ internal = { viscous = "2e-4 s" }
     );
     assert_eq!(onset.whirl, Some(Whirl::Forward));
 }
+
+/// A rigid rotor on a massless shaft (density 0, as the model format allows) with damped
+/// bearings: the bearing stations are massless DOFs with damping, so the pencil has one
+/// infinite root per such DOF. Those came out of the dense solver as spurious roots of ~1e11
+/// 1/s, which set the classification scale, made the real modes look non-oscillatory, and the
+/// Q sweep tracked noise (log dec −3.66 at 1.4e11 Hz) or stopped with "no forward mode".
+/// Closed form for the rigid symmetric rotor without gyroscopics: the forward mode loses
+/// stability at Q₀ = c_total·ω_n, ω_n = √(2k/m) (the cylindrical mode; the 200 mm shaft of
+/// E = 2e14 Pa adds 3e-6 of flexibility).
+#[test]
+fn q_sweep_on_a_massless_shaft() {
+    let text = r#"
+[[materials]]
+name = "massless"
+E = "2e14 Pa"
+nu = 0.3
+density = "0 kg/m^3"
+[[shaft]]
+length = "1 m"
+od = "200 mm"
+material = "massless"
+elements = 4
+[[disks]]
+z = "0.5 m"
+mass = "100 kg"
+it = "5 kg*m^2"
+ip = "0 kg*m^2"
+[[bearings]]
+z = "0 m"
+k = "1 MN/m"
+c = "1 kN*s/m"
+[[bearings]]
+z = "1 m"
+k = "1 MN/m"
+c = "1 kN*s/m"
+"#;
+    let model = parse(text, "massless.toml").unwrap();
+    let wn = (2.0e6f64 / 100.0).sqrt();
+    let q0_exact = 2.0e3 * wn;
+    let qs: Vec<f64> = (0..=4).map(|i| 1e5 * i as f64).collect();
+    let r = cross_coupling_sweep(
+        &model,
+        3000.0 * PI / 30.0,
+        &[Placement {
+            node: 2,
+            share: 1.0,
+        }],
+        &qs,
+        Method::Auto,
+    )
+    .unwrap();
+    // every tracked point is the cylindrical mode near ω_n (damped: √(1 − ζ²)ω_n)
+    for f in &r.frequency_hz {
+        assert!((f * 2.0 * PI / wn - 1.0).abs() < 0.01, "{f} Hz vs ω_n = {wn} rad/s");
+    }
+    let q0 = r.q0_n_m.expect("Q_0 inside the sweep");
+    assert!(rel(q0, q0_exact) < 1e-4, "{q0} vs {q0_exact}");
+}

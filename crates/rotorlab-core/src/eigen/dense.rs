@@ -497,10 +497,22 @@ fn shifted(
     });
     let (s, u) = real_eigen(t.as_ref(), faer::Par::Seq)?;
     let mu_max = (0..2 * n).map(|i| s[i].norm()).fold(0.0, f64::max);
+    // Infinite roots: one per DOF whose row and column of M are zero (a massless DOF with
+    // damping — the massless undamped ones were condensed out — has one first-order root and
+    // one infinite root). They map to μ = 0, but a zero eigenvalue of that (defective) kind is
+    // computed only to about √ε·μ_max, i.e. as a "root" of ~1e8 × the model's frequencies with
+    // any sign; a 1e-13 threshold does not catch it. The smallest |μ| of that count are
+    // dropped, as are any below the threshold.
+    let massless = (0..n)
+        .filter(|&i| (0..n).all(|j| m[(i, j)] == 0.0 && m[(j, i)] == 0.0))
+        .count();
+    let mut by_size: Vec<usize> = (0..2 * n).collect();
+    by_size.sort_by(|&a, &b| s[a].norm().total_cmp(&s[b].norm()));
+    let infinite: Vec<usize> = by_size[..massless.min(2 * n)].to_vec();
     let mut pairs = Vec::new();
     for i in 0..2 * n {
         let mu = s[i];
-        if mu.norm() <= 1e-13 * mu_max {
+        if mu.norm() <= 1e-13 * mu_max || infinite.contains(&i) {
             continue; // infinite root (massless DOF)
         }
         let lambda = c64::new(sigma, 0.0) + c64::new(ws, 0.0) / mu;
@@ -581,6 +593,53 @@ mod tests {
 
     /// Massless DOF: a spring chain ground–k–(m)–k–(massless)–k–ground reduces to one mass on
     /// an effective stiffness k + k/2.
+    /// A massless DOF with a damper (a bearing damper on a massless shaft station): mass m on
+    /// k₁ to ground, joined by a stiff k₂ to a massless DOF with a damper c to ground. The
+    /// characteristic cubic m c s³ + m k₂ s² + (k₁ + k₂) c s + k₁ k₂ = 0 has three finite roots
+    /// (numpy.roots 2.x: −9.99999990e8 and −5.00000005 ± 99.87492228i for k₂ = 1e12; the
+    /// others for k₂ = 1e9 below); the fourth root of the pencil is infinite. (One such DOF is
+    /// caught by the 1e-13 threshold as well; the rotor with four of them, where it was not, is
+    /// `tests/stability.rs::q_sweep_on_a_massless_shaft`.)
+    #[test]
+    fn damped_massless_dof_has_one_infinite_root() {
+        let (m, c, k1) = (100.0, 1e3, 1e6);
+        for (k2, real, cre, cim) in [
+            (1e12, -9.99999990e8, -5.00000005, 99.87492228),
+            (1e9, -9.99990000e5, -5.00004995, 99.87541991),
+        ] {
+            let r = quadratic_eigen(
+                mat![[m, 0.0], [0.0, 0.0]].as_ref(),
+                mat![[0.0, 0.0], [0.0, c]].as_ref(),
+                mat![[k1 + k2, -k2], [-k2, k2]].as_ref(),
+            )
+            .unwrap();
+            assert_eq!(
+                r.len(),
+                2,
+                "k2 = {k2}: {:?}",
+                r.iter().map(|p| p.lambda).collect::<Vec<_>>()
+            );
+            let osc = r
+                .iter()
+                .find(|p| p.lambda.im > 1.0)
+                .expect("the oscillating root");
+            let rl = r
+                .iter()
+                .find(|p| p.lambda.im.abs() < 1e-6 * p.lambda.norm())
+                .expect("the real root");
+            assert!(
+                (osc.lambda - c64::new(cre, cim)).norm() < 1e-7 * cim,
+                "{}",
+                osc.lambda
+            );
+            assert!(
+                (rl.lambda.re - real).abs() < 1e-7 * real.abs(),
+                "{}",
+                rl.lambda
+            );
+        }
+    }
+
     #[test]
     fn massless_dof() {
         let k = 1000.0;

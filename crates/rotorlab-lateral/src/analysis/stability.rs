@@ -240,11 +240,24 @@ impl QProblem<'_> {
         };
         let scale = root_scale(&self.asm, &sm, &rs.pairs);
         let tol = Tolerances::default();
+        // backward modes are left out; a member of a degenerate pair (an isotropic rotor
+        // without gyroscopic coupling at Q = 0) has no defined whirl — its eigenspace holds the
+        // forward combination — so it stays whatever whirl its arbitrary basis vector shows
+        let degenerate = |p: &EigenPair| {
+            rs.pairs
+                .iter()
+                .filter(|o| (o.lambda - p.lambda).norm() <= 1e-8 * p.lambda.norm())
+                .count()
+                > 1
+        };
         let mut v: Vec<EigenPair> = rs
             .pairs
-            .into_iter()
+            .iter()
             .filter(|p| classify(p.lambda, scale, &tol).is_oscillatory())
-            .filter(|p| vector_whirl(self.model, &p.vector) != Some(Whirl::Backward))
+            .filter(|p| {
+                degenerate(p) || vector_whirl(self.model, &p.vector) != Some(Whirl::Backward)
+            })
+            .cloned()
             .collect();
         v.sort_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im));
         Ok(v)
