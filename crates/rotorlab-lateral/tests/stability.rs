@@ -380,7 +380,10 @@ c = "1 kN*s/m"
     .unwrap();
     // every tracked point is the cylindrical mode near ω_n (damped: √(1 − ζ²)ω_n)
     for f in &r.frequency_hz {
-        assert!((f * 2.0 * PI / wn - 1.0).abs() < 0.01, "{f} Hz vs ω_n = {wn} rad/s");
+        assert!(
+            (f * 2.0 * PI / wn - 1.0).abs() < 0.01,
+            "{f} Hz vs ω_n = {wn} rad/s"
+        );
     }
     let q0 = r.q0_n_m.expect("Q_0 inside the sweep");
     assert!(rel(q0, q0_exact) < 1e-4, "{q0} vs {q0_exact}");
