@@ -256,7 +256,7 @@ fn solve_columns(
             };
             warnings.extend(asm.dynamic_stiffness_into(model, speed, w, &mut z)?);
             let what = || format!("harmonic response at {:.4} Hz", rad_s_to_hz(w));
-            lu.factor_checked(
+            let cond = lu.factor_checked(
                 &asm.pattern,
                 &z,
                 "the frequency coincides with an undamped natural frequency, or the rotor is free (no bearing holds a rigid-body motion) at 0 Hz",
@@ -268,7 +268,10 @@ fn solve_columns(
                 for &(d, v) in f {
                     x[d] += v;
                 }
+                let b_norm = cond.rhs_norm(&x);
                 lu.solve(&mut x);
+                cond.check(b_norm, &x)
+                    .map_err(|e| LateralError::analysis(what(), e))?;
                 if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
                     return Err(LateralError::analysis(
                         what(),

@@ -261,50 +261,94 @@ impl ComplexSolver {
         pattern: &rotorlab_core::sparse::Pattern,
         values: &[c64],
         hint: &str,
-    ) -> Result<f64, rotorlab_core::CoreError> {
+    ) -> Result<Conditioning, rotorlab_core::CoreError> {
         let singular = |rcond: f64| rotorlab_core::CoreError::Singular {
             what: "dynamic stiffness".into(),
             hint: format!("{hint} (reciprocal condition estimate {rcond:.1e})"),
         };
         let n = pattern.n();
+        // squared moduli throughout (no hypot on the hot path of a sweep)
+        // (explicit column loops: the flattening `entries()` iterator cost as much as the
+        // banded factorisation here)
+        let sym = pattern.symbolic();
+        let (col_ptr, row_idx) = (sym.col_ptr(), sym.row_idx());
         let mut row = vec![0.0f64; n];
-        for (r, _, k) in pattern.entries() {
-            row[r] = row[r].max(values[k].norm());
+        for j in 0..n {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                let r = row_idx[k];
+                row[r] = row[r].max(values[k].norm_sqr());
+            }
         }
         if row.iter().any(|&v| !(v.is_finite() && v > 0.0)) {
             return Err(singular(0.0));
         }
         self.factor(values).map_err(|_| singular(0.0))?;
-        let sqrt_r: Vec<f64> = row.iter().map(|v| v.sqrt()).collect();
-        let mut a_max = 0.0f64;
-        for (r, c, k) in pattern.entries() {
-            a_max = a_max.max(values[k].norm() / (sqrt_r[r] * sqrt_r[c]));
+        // max_j |A_ij| per row, and s_i⁻¹ = √ of it
+        let rmax: Vec<f64> = row.iter().map(|v| v.sqrt()).collect();
+        let sqrt_r: Vec<f64> = rmax.iter().map(|v| v.sqrt()).collect();
+        let mut a_max2 = 0.0f64;
+        for j in 0..n {
+            let inv_c = 1.0 / rmax[j];
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                a_max2 = a_max2.max(values[k].norm_sqr() * inv_c / rmax[row_idx[k]]);
+            }
         }
-        let b_hat: Vec<c64> = (0..n)
-            .map(|i| {
-                c64::new(
-                    1.0 + ((i * 7919) % 13) as f64 / 13.0,
-                    ((i * 104_729) % 11) as f64 / 11.0 - 0.5,
-                )
-            })
-            .collect();
-        let norm = |v: &[c64]| v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-        let mut x: Vec<c64> = b_hat.iter().zip(&sqrt_r).map(|(b, s)| b * *s).collect();
-        self.solve(&mut x);
-        let y_norm = norm(
-            &x.iter()
-                .zip(&sqrt_r)
-                .map(|(x, s)| x * *s)
-                .collect::<Vec<_>>(),
-        );
-        let growth = a_max * y_norm / norm(&b_hat);
+        Ok(Conditioning {
+            sqrt_r,
+            a_max: a_max2.sqrt(),
+            hint: hint.to_string(),
+        })
+    }
+}
+
+/// The equilibration of a factorised dynamic stiffness (`Â = S A S`, `s_i = 1/√(max_j
+/// |A_ij|)`), for the condition check of its solutions: a solve `A x = b` gives
+/// `‖Â⁻¹‖ ≥ ‖S⁻¹x‖/‖S b‖`, so `rcond ≈ 1/(max|Â_ij| · ‖S⁻¹x‖/‖S b‖)`. The right-hand side is
+/// the system's own forcing (no extra solve on the hot path of a sweep); a singular matrix
+/// amplifies any forcing with a component along its null space by ~1/ε.
+#[derive(Debug, Clone)]
+pub struct Conditioning {
+    sqrt_r: Vec<f64>,
+    a_max: f64,
+    hint: String,
+}
+
+impl Conditioning {
+    /// `‖S b‖` of a right-hand side, taken before the solve overwrites it.
+    pub fn rhs_norm(&self, b: &[c64]) -> f64 {
+        b.iter()
+            .zip(&self.sqrt_r)
+            .map(|(z, s)| z.norm_sqr() / (s * s))
+            .sum::<f64>()
+            .sqrt()
+    }
+
+    /// The reciprocal condition estimate from the solution `x` of a right-hand side of
+    /// [`Conditioning::rhs_norm`] `b_norm`; at most [`SINGULAR_RCOND`] (or a non-finite
+    /// solution) is an error. A zero right-hand side is not checked.
+    pub fn check(&self, b_norm: f64, x: &[c64]) -> Result<f64, rotorlab_core::CoreError> {
+        if b_norm == 0.0 {
+            return Ok(f64::INFINITY);
+        }
+        let y = x
+            .iter()
+            .zip(&self.sqrt_r)
+            .map(|(z, s)| z.norm_sqr() * s * s)
+            .sum::<f64>()
+            .sqrt();
+        let growth = self.a_max * y / b_norm;
         let rcond = if growth.is_finite() && growth > 0.0 {
             1.0 / growth
+        } else if growth == 0.0 {
+            f64::INFINITY
         } else {
             0.0
         };
         if rcond <= SINGULAR_RCOND {
-            return Err(singular(rcond));
+            return Err(rotorlab_core::CoreError::Singular {
+                what: "dynamic stiffness".into(),
+                hint: format!("{} (reciprocal condition estimate {rcond:.1e})", self.hint),
+            });
         }
         Ok(rcond)
     }
@@ -402,9 +446,13 @@ fn solve_one(
     if x.iter().any(|v| v.norm() > 0.0) {
         let what = || format!("unbalance response at {:.1} rpm", rad_s_to_rpm(w));
         let hint = "the speed coincides with an undamped natural frequency";
-        lu.factor_checked(&asm.pattern, z, hint)
+        let cond = lu
+            .factor_checked(&asm.pattern, z, hint)
             .map_err(|e| LateralError::analysis(what(), e))?;
+        let b_norm = cond.rhs_norm(&x);
         lu.solve(&mut x);
+        cond.check(b_norm, &x)
+            .map_err(|e| LateralError::analysis(what(), e))?;
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(LateralError::analysis(
                 what(),
