@@ -256,12 +256,12 @@ impl ComplexSolver {
     /// `rcond = 1 / (max|Â_ij| · ‖Â⁻¹ b̂‖/‖b̂‖)` (docs/numerics.md). Returns the estimate.
     ///
     /// [`CoreError::Singular`]: rotorlab_core::CoreError::Singular
-    pub fn factor_checked(
+    pub fn factor_checked<'h>(
         &mut self,
         pattern: &rotorlab_core::sparse::Pattern,
         values: &[c64],
-        hint: &str,
-    ) -> Result<Conditioning, rotorlab_core::CoreError> {
+        hint: &'h str,
+    ) -> Result<Conditioning<'h>, rotorlab_core::CoreError> {
         let singular = |rcond: f64| rotorlab_core::CoreError::Singular {
             what: "dynamic stiffness".into(),
             hint: format!("{hint} (reciprocal condition estimate {rcond:.1e})"),
@@ -296,7 +296,7 @@ impl ComplexSolver {
         Ok(Conditioning {
             sqrt_r,
             a_max: a_max2.sqrt(),
-            hint: hint.to_string(),
+            hint,
         })
     }
 }
@@ -307,13 +307,13 @@ impl ComplexSolver {
 /// the system's own forcing (no extra solve on the hot path of a sweep); a singular matrix
 /// amplifies any forcing with a component along its null space by ~1/ε.
 #[derive(Debug, Clone)]
-pub struct Conditioning {
+pub struct Conditioning<'h> {
     sqrt_r: Vec<f64>,
     a_max: f64,
-    hint: String,
+    hint: &'h str,
 }
 
-impl Conditioning {
+impl Conditioning<'_> {
     /// `‖S b‖` of a right-hand side, taken before the solve overwrites it.
     pub fn rhs_norm(&self, b: &[c64]) -> f64 {
         b.iter()
