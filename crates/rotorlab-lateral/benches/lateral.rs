@@ -7,7 +7,9 @@
 //! median of repeated runs; and the agreement of the sparse results with a full dense solve.
 //!
 //! Run: `cargo bench -p rotorlab-lateral --bench lateral` (add `-- --dense500` to also check the
-//! 500-element rotor against a dense solve, which takes about a minute).
+//! 500-element rotor against a dense solve, which takes about a minute). `-- --only
+//! unbalance,frf` runs only the named parts (`modal`, `campbell`, `unbalance`, `frf`; the dense
+//! check needs `modal` and `campbell`), e.g. under `perf record`.
 
 use rotorlab_lateral::analysis::campbell::{CampbellOptions, campbell};
 use rotorlab_lateral::analysis::frf::{Direction, Dof, FrfKind, FrfOptions, Sweep, frf};
@@ -51,7 +53,14 @@ fn time<T>(reps: usize, mut f: impl FnMut() -> T) -> (Duration, T) {
 }
 
 fn main() {
-    let dense500 = std::env::args().any(|a| a == "--dense500");
+    let args: Vec<String> = std::env::args().collect();
+    let dense500 = args.iter().any(|a| a == "--dense500");
+    let only: Option<Vec<String>> = args
+        .iter()
+        .position(|a| a == "--only")
+        .and_then(|i| args.get(i + 1))
+        .map(|l| l.split(',').map(str::to_string).collect());
+    let run = |part: &str| only.as_ref().is_none_or(|o| o.iter().any(|p| p == part));
     println!("threads: {}", rayon::current_num_threads());
     let speeds: Vec<f64> = (0..200).map(|i| 1000.0 * i as f64 / 199.0).collect();
     for n in [100usize, 500] {
@@ -61,20 +70,40 @@ fn main() {
             undamped: false,
             ..Default::default()
         };
-        let (t_modal, r) = time(11, || modal(&model, 500.0, &opts).expect("modal"));
         let copts = CampbellOptions {
             n_modes: 12,
             orders: vec![1.0],
             ..Default::default()
         };
-        let (t_camp, c) = time(5, || campbell(&model, &speeds, &copts).expect("campbell"));
-        println!(
-            "{n:>4} elements ({} DOFs): modal (12 modes) {:>9.2} ms | Campbell 200 speeds {:>8.1} ms | {} critical speeds",
-            model.ndof(),
-            t_modal.as_secs_f64() * 1e3,
-            t_camp.as_secs_f64() * 1e3,
-            c.critical_speeds.len()
-        );
+        let mut modal_and_campbell = None;
+        if run("modal") && run("campbell") {
+            let (t_modal, r) = time(11, || modal(&model, 500.0, &opts).expect("modal"));
+            let (t_camp, c) = time(5, || campbell(&model, &speeds, &copts).expect("campbell"));
+            println!(
+                "{n:>4} elements ({} DOFs): modal (12 modes) {:>9.2} ms | Campbell 200 speeds {:>8.1} ms | {} critical speeds",
+                model.ndof(),
+                t_modal.as_secs_f64() * 1e3,
+                t_camp.as_secs_f64() * 1e3,
+                c.critical_speeds.len()
+            );
+            modal_and_campbell = Some((r, c));
+        } else if run("modal") {
+            let (t_modal, _) = time(11, || modal(&model, 500.0, &opts).expect("modal"));
+            println!(
+                "{n:>4} elements ({} DOFs): modal (12 modes) {:>9.2} ms",
+                model.ndof(),
+                t_modal.as_secs_f64() * 1e3
+            );
+        } else if run("campbell") {
+            let (t_camp, _) = time(5, || campbell(&model, &speeds, &copts).expect("campbell"));
+            println!(
+                "{n:>4} elements ({} DOFs): Campbell 200 speeds {:>8.1} ms",
+                model.ndof(),
+                t_camp.as_secs_f64() * 1e3
+            );
+        } else {
+            println!("{n:>4} elements ({} DOFs):", model.ndof());
+        }
         // unbalance response: 4 probes, 1000 speeds
         let nodes = model.n_shaft_nodes();
         let uopts = UnbalanceOptions {
@@ -95,13 +124,15 @@ fn main() {
             ..Default::default()
         };
         let speeds1000: Vec<f64> = (0..1000).map(|i| 1000.0 * i as f64 / 999.0).collect();
-        let (t_unb, _) = time(5, || {
-            unbalance_response(&model, &speeds1000, &uopts).expect("unbalance")
-        });
-        println!(
-            "      unbalance response, 4 probes, 1000 speeds: {:>8.1} ms",
-            t_unb.as_secs_f64() * 1e3
-        );
+        if run("unbalance") {
+            let (t_unb, _) = time(5, || {
+                unbalance_response(&model, &speeds1000, &uopts).expect("unbalance")
+            });
+            println!(
+                "      unbalance response, 4 probes, 1000 speeds: {:>8.1} ms",
+                t_unb.as_secs_f64() * 1e3
+            );
+        }
         // FRF: 2 input columns, 4 outputs, 1000 frequencies at 500 rad/s
         let dof = |node, direction| Dof { node, direction };
         let fopts = FrfOptions {
@@ -116,12 +147,17 @@ fn main() {
             ],
             kind: FrfKind::Receptance,
         };
-        let (t_frf, _) = time(5, || frf(&model, &fopts).expect("frf"));
-        println!(
-            "      FRF, 2 inputs x 4 outputs, 1000 frequencies: {:>8.1} ms",
-            t_frf.as_secs_f64() * 1e3
-        );
+        if run("frf") {
+            let (t_frf, _) = time(5, || frf(&model, &fopts).expect("frf"));
+            println!(
+                "      FRF, 2 inputs x 4 outputs, 1000 frequencies: {:>8.1} ms",
+                t_frf.as_secs_f64() * 1e3
+            );
+        }
         // agreement with a full dense solve (every root of the 2n-state problem)
+        let Some((r, c)) = &modal_and_campbell else {
+            continue;
+        };
         if n == 100 || dense500 {
             let picks: Vec<usize> = if n == 100 {
                 vec![0, 40, 99, 150, 199]

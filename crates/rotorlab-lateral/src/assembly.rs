@@ -311,17 +311,27 @@ impl Assembly {
         let fill = |m: &[f64], c: &[f64], k: &[f64], out: &mut Vec<c64>| {
             out.clear();
             out.extend(
-                (0..m.len()).map(|i| c64::new(k[i] - w2 * m[i], w * (c[i] + speed * self.g[i]))),
+                k.iter()
+                    .zip(m)
+                    .zip(c)
+                    .zip(&self.g)
+                    .map(|(((k, m), c), g)| c64::new(k - w2 * m, w * (c + speed * g))),
             );
         };
         let fill0 = |out: &mut Vec<c64>| {
             out.clear();
-            out.extend((0..self.m0.len()).map(|i| {
-                c64::new(
-                    self.k0[i] + speed * self.kc[i] - w2 * self.m0[i],
-                    w * (self.c0[i] + speed * self.g[i]),
-                )
-            }));
+            // (zipped slices, not indices: no bounds checks, so the loop vectorises)
+            out.extend(
+                self.k0
+                    .iter()
+                    .zip(&self.kc)
+                    .zip(&self.m0)
+                    .zip(&self.c0)
+                    .zip(&self.g)
+                    .map(|((((k, kc), m), c), g)| {
+                        c64::new(k + speed * kc - w2 * m, w * (c + speed * g))
+                    }),
+            );
         };
         if self.dynamic.is_empty() {
             if !speed.is_finite() || !omega.is_finite() {

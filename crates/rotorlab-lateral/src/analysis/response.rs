@@ -272,27 +272,41 @@ impl ComplexSolver {
         // banded factorisation here)
         let sym = pattern.symbolic();
         let (col_ptr, row_idx) = (sym.col_ptr(), sym.row_idx());
+        // (plain comparisons, not f64::max: its NaN handling doubled the cost of these loops;
+        // a NaN or infinite entry cannot hide, since it reaches the factorisation or the
+        // solution, and both are checked)
         let mut row = vec![0.0f64; n];
         for j in 0..n {
             for k in col_ptr[j]..col_ptr[j + 1] {
                 let r = row_idx[k];
-                row[r] = row[r].max(values[k].norm_sqr());
+                let v = values[k].norm_sqr();
+                if v > row[r] {
+                    row[r] = v;
+                }
             }
         }
         if row.iter().any(|&v| !(v.is_finite() && v > 0.0)) {
             return Err(singular(0.0));
         }
         self.factor(values).map_err(|_| singular(0.0))?;
-        // max_j |A_ij| per row, and s_i⁻¹ = √ of it
-        let rmax: Vec<f64> = row.iter().map(|v| v.sqrt()).collect();
-        let sqrt_r: Vec<f64> = rmax.iter().map(|v| v.sqrt()).collect();
+        // max_j |A_ij| per row (r_i), s_i⁻¹ = √r_i, and max |Â_ij|² = max |A_ij|²/(r_i r_j);
+        // one maximum per column, so the comparisons of different columns overlap
+        let inv_r: Vec<f64> = row.iter().map(|v| 1.0 / v.sqrt()).collect();
         let mut a_max2 = 0.0f64;
         for j in 0..n {
-            let inv_c = 1.0 / rmax[j];
+            let mut m = 0.0f64;
             for k in col_ptr[j]..col_ptr[j + 1] {
-                a_max2 = a_max2.max(values[k].norm_sqr() * inv_c / rmax[row_idx[k]]);
+                let t = values[k].norm_sqr() * inv_r[row_idx[k]];
+                if t > m {
+                    m = t;
+                }
+            }
+            let m = m * inv_r[j];
+            if m > a_max2 {
+                a_max2 = m;
             }
         }
+        let sqrt_r: Vec<f64> = row.iter().map(|v| v.sqrt().sqrt()).collect();
         Ok(Conditioning {
             sqrt_r,
             a_max: a_max2.sqrt(),
