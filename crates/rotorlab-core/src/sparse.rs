@@ -94,8 +94,9 @@ impl Pattern {
             if xj == 0.0 {
                 continue;
             }
-            for k in self.col_ptr[j]..self.col_ptr[j + 1] {
-                y[self.row_idx[k]] += values[k] * xj;
+            let (lo, hi) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            for (&r, &v) in self.row_idx[lo..hi].iter().zip(&values[lo..hi]) {
+                y[r] += v * xj;
             }
         }
     }
@@ -104,8 +105,10 @@ impl Pattern {
     pub fn mul_add2(&self, a: &[f64], x: &[f64], b: &[f64], z: &[f64], y: &mut [f64]) {
         for j in 0..self.n {
             let (xj, zj) = (x[j], z[j]);
-            for k in self.col_ptr[j]..self.col_ptr[j + 1] {
-                y[self.row_idx[k]] += a[k] * xj + b[k] * zj;
+            // (column slices zipped: one bounds check per entry instead of three)
+            let (lo, hi) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            for ((&r, &av), &bv) in self.row_idx[lo..hi].iter().zip(&a[lo..hi]).zip(&b[lo..hi]) {
+                y[r] += av * xj + bv * zj;
             }
         }
     }

@@ -190,9 +190,13 @@ pub fn largest(
     let mut applications = 0;
     let mut restarts = 0;
     loop {
-        // V: n × (max_dim + b), column-major; H: (max_dim + b) × max_dim, b subdiagonals
-        let mut v = Mat::<f64>::zeros(n, max_dim + b);
-        let mut h = Mat::<f64>::zeros(max_dim + b, max_dim);
+        // first check at nev + 20 columns of polynomial degree per start vector ~ (nev + 20)/b
+        // would fail for b = 2; nev + 10 + 10 b converges in one pass in most sweeps
+        let mut m = (nev + 10 + 10 * b).min(max_dim);
+        // V: n × (m + b), column-major; H: (m + b) × m, b subdiagonals; both grow with m (not
+        // allocated for max_dim up front: zeroing that was 3 % of a Campbell sweep)
+        let mut v = Mat::<f64>::zeros(n, m + b);
+        let mut h = Mat::<f64>::zeros(m + b, m);
         let mut coef = Mat::<f64>::zeros(max_dim + b, 1);
         let mut ncols = 0;
         for c in 0..b {
@@ -210,9 +214,6 @@ pub fn largest(
             }
             ncols += 1;
         }
-        // first check at nev + 20 columns of polynomial degree per start vector ~ (nev + 20)/b
-        // would fail for b = 2; nev + 10 + 10 b converges in one pass in most sweeps
-        let mut m = (nev + 10 + 10 * b).min(max_dim);
         let mut j = 0;
         let mut w = vec![0.0; n];
         let mut exhausted = false;
@@ -343,6 +344,8 @@ pub fn largest(
                 break;
             }
             m = (m + 10).min(max_dim);
+            v.resize_with(n, m + b, |_, _| 0.0);
+            h.resize_with(m + b, m, |_, _| 0.0);
         }
     }
 }

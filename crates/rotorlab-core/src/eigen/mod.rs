@@ -181,11 +181,14 @@ pub fn normalize(v: &mut [c64]) {
     if norm == 0.0 {
         return;
     }
+    // (squared moduli: |z| > a (1 + 1e-12) ⇔ |z|² > a² (1 + 1e-12)², without a hypot per entry)
     let mut imax = 0;
-    let mut amax = 0.0;
+    let mut amax2 = 0.0;
+    let grow = (1.0 + 1e-12) * (1.0 + 1e-12);
     for (i, z) in v.iter().enumerate() {
-        if z.norm() > amax * (1.0 + 1e-12) {
-            amax = z.norm();
+        let a2 = z.norm_sqr();
+        if a2 > amax2 * grow {
+            amax2 = a2;
             imax = i;
         }
     }
