@@ -429,6 +429,28 @@ pub fn is_frequency_dependent(def: &file::BearingDef) -> bool {
     )
 }
 
+/// What the definition in `path` is to a rotor model ([`SupportRole`]): journal and rolling
+/// bearings need their share of the static load; a magnetic bearing or a damper with a
+/// centring spring shares it without needing it; a damper without a centring spring and a
+/// seal carry none.
+///
+/// [`SupportRole`]: rotorlab_core::coeff::SupportRole
+pub fn rotor_role(
+    path: &std::path::Path,
+) -> Result<rotorlab_core::coeff::SupportRole, BearingError> {
+    use rotorlab_core::coeff::SupportRole;
+    Ok(match file::load(path)? {
+        file::BearingDef::Seal { .. } | file::BearingDef::Labyrinth { .. } => SupportRole::Seal,
+        file::BearingDef::Sfd { damper, .. } if damper.centring_stiffness_n_m > 0.0 => {
+            SupportRole::Support
+        }
+        file::BearingDef::Sfd { .. } => SupportRole::Damper,
+        file::BearingDef::Magnetic { .. } => SupportRole::Support,
+        d if d.needs_load() => SupportRole::Journal,
+        _ => SupportRole::Support,
+    })
+}
+
 /// The coefficient table of a bearing definition file for a rotor model, as
 /// [`table_for_rotor`], and for the types whose coefficients depend on the whirl frequency
 /// ([`is_frequency_dependent`]) a frequency-dependent table at the whirl frequencies

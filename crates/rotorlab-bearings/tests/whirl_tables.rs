@@ -162,3 +162,36 @@ fn whirl_bad_input() {
     .unwrap();
     assert!(!t.is_frequency_dependent());
 }
+
+/// The role of each example definition in a rotor model's statics: journal and rolling
+/// bearings need their share of the load, a magnetic bearing shares it, the damper without a
+/// centring spring and the seals carry none (a damper with a spring shares it).
+#[test]
+fn rotor_roles_of_the_examples() {
+    use rotorlab_bearings::rotor_role;
+    use rotorlab_core::coeff::SupportRole::*;
+    for (file, want) in [
+        ("plain_two_axial_groove.toml", Journal),
+        ("short_friswell_p181.toml", Journal),
+        ("long_plain.toml", Journal),
+        ("tilting_pad_4_lbp.toml", Journal),
+        ("ball_6205.toml", Journal),
+        ("amb_pid.toml", Support),
+        ("sfd_short_cavitated.toml", Damper),
+        ("seal_kanki_kawakami.toml", Seal),
+        ("labyrinth_ross_rotor_teeth.toml", Seal),
+    ] {
+        assert_eq!(rotor_role(&example(file)).unwrap(), want, "{file}");
+    }
+    let text = std::fs::read_to_string(example("sfd_short_cavitated.toml")).unwrap();
+    let dir = std::env::temp_dir().join(format!("rotorlab-role-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let sprung = dir.join("sfd_sprung.toml");
+    // (the example has no tables, so a key appended at the end is a top-level key)
+    assert!(!text.contains("\n["));
+    let body = format!("{text}\ncentring_stiffness = \"5 MN/m\"\n");
+    std::fs::write(&sprung, body).unwrap();
+    let got = rotor_role(&sprung);
+    std::fs::remove_dir_all(&dir).ok();
+    assert_eq!(got.unwrap(), Support);
+}

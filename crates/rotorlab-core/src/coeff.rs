@@ -426,6 +426,32 @@ impl CoefficientTable {
     }
 }
 
+/// What a coefficient producer is to a rotor model's statics, known before its coefficients
+/// are computed: whether it supports the rotor (and shares its weight), and whether it needs
+/// that share as its load. A rotor model asks this of each bearing definition file, so that a
+/// seal or a damper given under `[[bearings]]` takes no part of the rotor's weight.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SupportRole {
+    /// a hydrodynamic journal or rolling-element bearing: a support whose coefficients depend
+    /// on its share of the static load
+    Journal,
+    /// a support whose coefficients do not depend on the load (a magnetic bearing, a
+    /// squeeze-film damper with a centring spring): it shares the weight
+    Support,
+    /// a squeeze-film damper without a centring spring (its orbit is given): no static load
+    Damper,
+    /// an annular or labyrinth seal: not a support, no static load
+    Seal,
+}
+
+impl SupportRole {
+    /// Whether the element carries a share of the rotor's static load (a rigid support in
+    /// the load split).
+    pub fn carries_load(self) -> bool {
+        matches!(self, SupportRole::Journal | SupportRole::Support)
+    }
+}
+
 /// Coefficients that are either constant or depend on rotor speed.
 #[derive(Debug, Clone, PartialEq)]
 pub enum CoefficientModel {

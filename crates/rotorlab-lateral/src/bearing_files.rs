@@ -5,12 +5,15 @@
 //! crate's coefficient table, DESIGN.md): the caller passes the calculator as a function, as
 //! `rotorlab::load_model` and the CLI do with `rotorlab-bearings`. The journal load, when the
 //! entry gives none, is this bearing's reaction in a static analysis of the rotor on rigid
-//! supports under gravity (−y), which does not need the bearing coefficients.
+//! supports under gravity (−y), which does not need the bearing coefficients. Only the
+//! entries that carry load ([`SupportRole::carries_load`]) are supports in that analysis: a
+//! seal or a damper without a centring spring given under `[[bearings]]` takes no share of
+//! the weight, and a seal becomes a seal of the model ([`ConnectionKind::Seal`]).
 
 use crate::analysis::statics::{StaticOptions, Supports, static_analysis};
 use crate::error::LateralError;
-use crate::model::RotorModel;
-use rotorlab_core::coeff::{CoefficientModel, CoefficientTable};
+use crate::model::{ConnectionKind, RotorModel};
+use rotorlab_core::coeff::{CoefficientModel, CoefficientTable, SupportRole};
 
 /// A bearing calculator: definition file, load (N), load direction (rad from +x towards +y)
 /// and speeds (rad/s) → coefficient table; errors as text.
@@ -23,7 +26,12 @@ pub type Calculator<'a> =
 pub type WhirlCalculator<'a> = dyn Fn(&std::path::Path, f64, f64, &[f64], Option<&[f64]>) -> Result<CoefficientTable, String>
     + 'a;
 
-/// Fill in the coefficients of every bearing-file bearing of `model` with `calc`. An entry's
+/// What a definition file is to the model ([`SupportRole`]); errors as text.
+pub type RoleQuery<'a> = dyn Fn(&std::path::Path) -> Result<SupportRole, String> + 'a;
+
+/// Fill in the coefficients of every bearing-file bearing of `model` with `calc`, every file
+/// taken as a journal bearing ([`SupportRole::Journal`]; use [`resolve_with_roles`] when the
+/// files may hold seals or dampers). An entry's
 /// `whirl` frequencies cannot be passed to this calculator: they are ignored with the warning
 /// `whirl_ignored` (use [`resolve_whirl`]).
 pub fn resolve(model: &mut RotorModel, calc: &Calculator) -> Result<(), LateralError> {
@@ -44,15 +52,73 @@ pub fn resolve(model: &mut RotorModel, calc: &Calculator) -> Result<(), LateralE
 }
 
 /// Fill in the coefficients of every bearing-file bearing of `model` with `calc`, passing each
-/// entry's `whirl` frequencies.
+/// entry's `whirl` frequencies; every file is taken as a journal bearing
+/// ([`SupportRole::Journal`]; use [`resolve_with_roles`] when the files may hold seals or
+/// dampers).
 pub fn resolve_whirl(model: &mut RotorModel, calc: &WhirlCalculator) -> Result<(), LateralError> {
+    resolve_with_roles(model, calc, &|_| Ok(SupportRole::Journal))
+}
+
+/// Fill in the coefficients of every bearing-file bearing of `model` with `calc`, passing each
+/// entry's `whirl` frequencies, with the role of each file from `role`:
+///
+/// - [`SupportRole::Journal`]: its load is the entry's `load`, or its reaction on rigid
+///   supports;
+/// - [`SupportRole::Support`]: a rigid support in that analysis, but the calculator gets no
+///   load (0);
+/// - [`SupportRole::Damper`], [`SupportRole::Seal`]: no support in that analysis and no load;
+///   a `load` in the entry is refused. A seal's connection becomes a
+///   [`ConnectionKind::Seal`] (API 617's bearing-only checks and the stability breakdown then
+///   treat it as one).
+pub fn resolve_with_roles(
+    model: &mut RotorModel,
+    calc: &WhirlCalculator,
+    role: &RoleQuery,
+) -> Result<(), LateralError> {
     if model.bearing_files.is_empty() {
         return Ok(());
     }
-    let needs_load = model.bearing_files.iter().any(|b| b.load_n.is_none());
+    let roles = model
+        .bearing_files
+        .iter()
+        .map(|bf| {
+            role(&bf.file).map_err(|e| {
+                LateralError::invalid(&bf.field, format!("{}: {e}", bf.file.display()))
+            })
+        })
+        .collect::<Result<Vec<SupportRole>, LateralError>>()?;
+    for (bf, r) in model.bearing_files.iter().zip(&roles) {
+        if !r.carries_load()
+            && let Some(w) = bf.load_n
+        {
+            return Err(LateralError::invalid(
+                &bf.field,
+                format!(
+                    "{}: a {} carries no static load, but `load = {w} N` is given; remove it",
+                    bf.file.display(),
+                    if *r == SupportRole::Seal {
+                        "seal"
+                    } else {
+                        "squeeze-film damper without a centring spring"
+                    }
+                ),
+            ));
+        }
+    }
+    let needs_load = model
+        .bearing_files
+        .iter()
+        .zip(&roles)
+        .any(|(b, r)| *r == SupportRole::Journal && b.load_n.is_none());
     let reactions = if needs_load {
-        // the coefficients do not enter a rigid-support static analysis
+        // the coefficients do not enter a rigid-support static analysis; the elements that
+        // carry no load are not supports in it
         let mut probe = model.clone();
+        for (bf, r) in probe.bearing_files.iter().zip(&roles) {
+            if !r.carries_load() {
+                probe.connections[bf.connection].kind = ConnectionKind::Seal;
+            }
+        }
         probe.bearing_files.clear();
         let r = static_analysis(
             &probe,
@@ -72,7 +138,7 @@ pub fn resolve_whirl(model: &mut RotorModel, calc: &WhirlCalculator) -> Result<(
         None
     };
     let files = std::mem::take(&mut model.bearing_files);
-    for bf in &files {
+    for (bf, r) in files.iter().zip(&roles) {
         let conn = &model.connections[bf.connection];
         let speeds = match (&bf.speeds, &model.analysis.speeds) {
             (Some(s), _) | (None, Some(s)) => s.clone(),
@@ -84,6 +150,7 @@ pub fn resolve_whirl(model: &mut RotorModel, calc: &WhirlCalculator) -> Result<(
             }
         };
         let (load, angle) = match (bf.load_n, &reactions) {
+            _ if *r != SupportRole::Journal => (0.0, -std::f64::consts::FRAC_PI_2),
             (Some(w), _) => (w, -std::f64::consts::FRAC_PI_2),
             (None, Some(r)) => {
                 let b = r
@@ -127,13 +194,25 @@ pub fn resolve_whirl(model: &mut RotorModel, calc: &WhirlCalculator) -> Result<(
             ),
         };
         model.connections[bf.connection].coefficients = CoefficientModel::Table(table);
+        if *r == SupportRole::Seal {
+            model.connections[bf.connection].kind = ConnectionKind::Seal;
+        }
+        let load_note = match r {
+            SupportRole::Journal => {
+                format!("load {load:.1} N at {:.1} deg", angle.to_degrees())
+            }
+            SupportRole::Support => {
+                "shares the static load; its coefficients do not depend on it".into()
+            }
+            SupportRole::Damper => "no static load (a damper without centring spring)".into(),
+            SupportRole::Seal => "a seal: no static load".into(),
+        };
         model.warnings.push(rotorlab_core::Warning::new(
             "bearing_file",
             format!(
-                "'{}': coefficients from {} at {axes}, load {load:.1} N at {:.1} deg",
+                "'{}': coefficients from {} at {axes}, {load_note}",
                 conn_name(model, bf.connection),
                 bf.file.display(),
-                angle.to_degrees()
             ),
         ));
     }

@@ -1,10 +1,12 @@
 //! `[[bearings]] bearing = { file = … }`: the model keeps the reference until a calculator
 //! fills in the coefficients; the journal load defaults to the rigid-support reaction.
 
+use rotorlab_core::coeff::SupportRole;
 use rotorlab_core::coeff::{CoefficientTable, Coefficients};
 use rotorlab_core::interp::{Extrapolation, Method};
 use rotorlab_lateral::assembly::Assembly;
-use rotorlab_lateral::bearing_files::resolve;
+use rotorlab_lateral::bearing_files::{resolve, resolve_with_roles};
+use rotorlab_lateral::model::ConnectionKind;
 use rotorlab_lateral::native::parse;
 use std::cell::RefCell;
 
@@ -88,6 +90,76 @@ fn bearing_file_resolution() {
     assert!(Assembly::new(&m).is_ok());
     let (c, _) = m.connections[0].coefficients.at(s[1]).unwrap();
     assert!((c.k[0][0] - (1e7 + s[1] * 1e4)).abs() < 1e-6);
+}
+
+/// A seal (or a damper without centring spring) under `[[bearings]]` takes no share of the
+/// weight: with a third file entry at 0.5 m that is a seal, the journal A still gets the
+/// lever-rule reaction of the two real supports (A at 0, B at 1 m), the seal's calculator
+/// gets load 0 and its connection becomes a seal. Before, the seal was a third rigid support
+/// and A's load came out of a three-support split (QA: 334.9 N upwards instead of 1096.4 N
+/// down on a rotor that hangs from two journals). A `load` on a seal entry is refused.
+#[test]
+fn seals_and_dampers_in_bearings_carry_no_static_load() {
+    let rho = rotorlab_lateral::material::builtin("steel")
+        .unwrap()
+        .density;
+    let shaft = rho * std::f64::consts::PI * 0.025f64.powi(2) * 1.0;
+    let want = 9.80665 * (shaft * 0.5 + 20.0 * 0.75);
+    for (role, kind) in [
+        (SupportRole::Seal, ConnectionKind::Seal),
+        (SupportRole::Damper, ConnectionKind::Bearing),
+    ] {
+        let text = model(
+            "[[bearings]]\nname = \"S\"\nz = \"0.5 m\"\nbearing = { file = \"seal.toml\" }\n[analysis]\nspeeds = \"1000rpm..3000rpm:3\"",
+            "bearing = { file = \"brg.toml\" }",
+        );
+        let mut m = parse(&text, "rotor.toml").unwrap();
+        let calls = RefCell::new(Vec::new());
+        resolve_with_roles(
+            &mut m,
+            &|p, w, _, s, _| {
+                calls.borrow_mut().push((p.to_path_buf(), w));
+                Ok(table(s))
+            },
+            &|p| {
+                Ok(if p.ends_with("seal.toml") {
+                    role
+                } else {
+                    SupportRole::Journal
+                })
+            },
+        )
+        .unwrap();
+        let calls = calls.into_inner();
+        let load = |f: &str| calls.iter().find(|(p, _)| p.ends_with(f)).unwrap().1;
+        assert!(
+            (load("brg.toml") - want).abs() < 1e-6 * want,
+            "{role:?}: {} vs {want}",
+            load("brg.toml")
+        );
+        assert_eq!(load("seal.toml"), 0.0);
+        let seal = m.connections.iter().find(|c| c.name == "S").unwrap();
+        assert_eq!(seal.kind, kind, "{role:?}");
+        // a load on it is refused, naming the entry
+        let text = model(
+            "[[bearings]]\nname = \"S\"\nz = \"0.5 m\"\nbearing = { file = \"seal.toml\", load = \"1 kN\" }\n[analysis]\nspeeds = \"1000rpm\"",
+            "bearing = { file = \"brg.toml\" }",
+        );
+        let mut m = parse(&text, "rotor.toml").unwrap();
+        let e = resolve_with_roles(&mut m, &|_, _, _, s, _| Ok(table(s)), &|p| {
+            Ok(if p.ends_with("seal.toml") {
+                role
+            } else {
+                SupportRole::Journal
+            })
+        })
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("bearings[2].bearing") && e.contains("no static load"),
+            "{e}"
+        );
+    }
 }
 
 #[test]

@@ -25,8 +25,12 @@ pub fn load_model(
     path: &std::path::Path,
 ) -> Result<rotorlab_lateral::RotorModel, rotorlab_lateral::LateralError> {
     let mut m = rotorlab_lateral::load_model(path)?;
-    rotorlab_lateral::bearing_files::resolve_whirl(&mut m, &|p, w, a, s, f| {
-        rotorlab_bearings::table_for_rotor_whirl(p, w, a, s, f).map_err(|e| e.to_string())
-    })?;
+    rotorlab_lateral::bearing_files::resolve_with_roles(
+        &mut m,
+        &|p, w, a, s, f| {
+            rotorlab_bearings::table_for_rotor_whirl(p, w, a, s, f).map_err(|e| e.to_string())
+        },
+        &|p| rotorlab_bearings::rotor_role(p).map_err(|e| e.to_string()),
+    )?;
     Ok(m)
 }
