@@ -500,10 +500,14 @@ pub fn campbell(
             per_speed[s].pairs[chosen[s][l]].lambda.im,
             per_speed[t].pairs[chosen[t][l]].lambda.im,
         );
-        let start = &per_speed[s].pairs;
+        // only the roots up to this line's place at either end, and a margin of 3 for order
+        // changes inside the bracket (a root search on mode 1 needs 4 roots, not all 15: the
+        // refinement was ~8 % of a 200-speed sweep)
+        let n_ref = (chosen[s][l].max(chosen[t][l]) + 1 + sa.len().max(sb.len()) + 3).min(n_roots);
+        let start = &per_speed[s].pairs[..n_ref.min(per_speed[s].pairs.len())];
         let mut last: Option<(EigenPair, bool)> = None;
         let mut eval = |w: f64| -> Result<f64, rotorlab_core::CoreError> {
-            let r = solve_at(model, &asm, &mut drv, w, n_roots, Some(start))
+            let r = solve_at(model, &asm, &mut drv, w, n_ref, Some(start))
                 .map_err(|e| rotorlab_core::CoreError::invalid("root search", e.to_string()))?;
             // the tracking cost of match_modes: shape (in the eigenspace) first, frequency after
             let cost = |p: &EigenPair| {
