@@ -198,6 +198,67 @@ fn speeds_without_units_are_refused() {
     assert!(err.contains("increasing"), "{err}");
 }
 
+/// QA: `unbalance --speeds 0rpm..1000rpm:100000000` ran for hours and would have needed
+/// gigabytes. Every `START..STOP:COUNT` list is refused above 1 000 000 points (the limit of
+/// `rotorlab_core::units::parse_list`) before anything is allocated, with the flag and the
+/// count in the message; so is a `bearing --speeds` x `--whirl` table above that size.
+#[test]
+fn huge_sweeps_are_refused() {
+    let model = repo("examples/friswell_5_9_1.toml");
+    let huge = "0rpm..1000rpm:100000000";
+    for (args, flag) in [
+        (vec!["unbalance", &model, "--speeds", huge], "--speeds"),
+        (vec!["campbell", &model, "--speeds", huge], "--speeds"),
+        (
+            vec![
+                "frf",
+                &model,
+                "--input",
+                "2x",
+                "--output",
+                "2x",
+                "--frequencies",
+                "1Hz..100Hz:100000000",
+            ],
+            "--frequencies",
+        ),
+        (
+            vec!["ucs", &model, "--stiffness", "1e5..1e9:100000000"],
+            "--stiffness",
+        ),
+    ] {
+        let (code, _, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(
+            err.starts_with(&format!("error: {flag}:"))
+                && err.contains("100000000 points")
+                && err.contains("at most 1000000"),
+            "{args:?}: {err}"
+        );
+    }
+    let def = repo("examples/bearings/short_friswell_p181.toml");
+    let (code, _, err) = run(&["bearing", &def, "--speeds", huge, "--load", "525N"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.starts_with("error: --speeds:") && err.contains("100000000 points"),
+        "{err}"
+    );
+    let def = repo("examples/bearings/labyrinth_ross_rotor_teeth.toml");
+    let (code, _, err) = run(&[
+        "bearing",
+        &def,
+        "--speeds",
+        "0rpm..1000rpm:2000",
+        "--whirl",
+        "0Hz..100Hz:1000",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("--whirl") && err.contains("2000000 points") && err.contains("1000000"),
+        "{err}"
+    );
+}
+
 #[test]
 fn bad_files_give_clear_errors() {
     let (code, _, err) = run(&["modal", "no/such/model.toml", "--speed", "0rpm"]);

@@ -233,7 +233,7 @@ impl Quantity {
             Quantity::Length => "m, mm, um, in, mil",
             Quantity::Area => "m^2, mm^2, in^2",
             Quantity::Mass => "kg, g, lb",
-            Quantity::Time => "s, ms",
+            Quantity::Time => "s, ms, us, ns",
             Quantity::Force => "N, kN, lbf",
             Quantity::Moment => "N*m, lbf*in",
             Quantity::Stiffness => "N/m, MN/m, lbf/in",
@@ -396,6 +396,9 @@ const UNITS: &[UnitDef] = &[
     u!("sec", 1.0, TIME),
     u!("ms", 1e-3, TIME),
     u!("us", 1e-6, TIME),
+    u!("µs", 1e-6, TIME),
+    u!("μs", 1e-6, TIME),
+    u!("ns", 1e-9, TIME),
     u!("min", 60.0, TIME),
     u!("h", 3600.0, TIME),
     // force
@@ -769,6 +772,19 @@ pub enum ListError {
         #[source]
         source: UnitError,
     },
+    /// A range with more points than [`MAX_LIST_POINTS`] (refused before anything is
+    /// allocated).
+    #[error(
+        "'{input}' asks for {count} points; a list may have at most {max} (use fewer points, or split the sweep)"
+    )]
+    TooMany {
+        /// the whole list text
+        input: String,
+        /// the COUNT asked for
+        count: usize,
+        /// the limit, [`MAX_LIST_POINTS`]
+        max: usize,
+    },
     /// A malformed range.
     #[error(
         "'{input}' is not a valid list: {reason} (use START..STOP:COUNT, e.g. 0rpm..10000rpm:51, or comma-separated values, e.g. 100rad/s,300rad/s,2000rpm)"
@@ -781,9 +797,15 @@ pub enum ListError {
     },
 }
 
+/// The most points a `START..STOP:COUNT` list may have. Sweeps need tens to a few thousand
+/// points; the limit stops a typo (an extra zero or two) from allocating gigabytes or running
+/// for hours. Documented in docs/cli.md (speed lists).
+pub const MAX_LIST_POINTS: usize = 1_000_000;
+
 /// Parse a list of speeds or frequencies: either `START..STOP:COUNT` (inclusive, evenly spaced;
-/// a unit on STOP alone applies to START too, e.g. `0..3000rpm:31`) or comma-separated values
-/// (`100rad/s,300rad/s,2000rpm`). Returns SI values (rad/s for speeds and frequencies).
+/// a unit on STOP alone applies to START too, e.g. `0..3000rpm:31`; COUNT at most
+/// [`MAX_LIST_POINTS`]) or comma-separated values (`100rad/s,300rad/s,2000rpm`). Returns SI
+/// values (rad/s for speeds and frequencies).
 pub fn parse_list(input: &str, q: Quantity) -> Result<Vec<f64>, ListError> {
     let s = input.trim();
     let value_err = |source| ListError::Value {
@@ -804,6 +826,13 @@ pub fn parse_list(input: &str, q: Quantity) -> Result<Vec<f64>, ListError> {
             .map_err(|_| fmt_err("COUNT must be a whole number"))?;
         if count == 0 {
             return Err(fmt_err("COUNT must be at least 1"));
+        }
+        if count > MAX_LIST_POINTS {
+            return Err(ListError::TooMany {
+                input: input.to_string(),
+                count,
+                max: MAX_LIST_POINTS,
+            });
         }
         let stop = parse(b, q).map_err(value_err)?;
         // START may omit the unit if STOP has one
@@ -990,5 +1019,42 @@ mod tests {
         assert!(parse_list("0rpm..100rpm", Quantity::AngularSpeed).is_err());
         assert!(parse_list("100rpm..0rpm:3", Quantity::AngularSpeed).is_err());
         assert!(parse_list("100rpm,,200rpm", Quantity::AngularSpeed).is_err());
+    }
+
+    /// QA: `1Hz..100Hz:100000000` allocated 0.8 GB here (and 12 GB in the torsion sweep) and
+    /// ran for hours; the count is refused before anything is allocated. The limit itself is
+    /// still accepted.
+    #[test]
+    fn list_count_is_capped() {
+        let e = parse_list("1Hz..100Hz:100000000", Quantity::Frequency).unwrap_err();
+        assert_eq!(
+            e,
+            ListError::TooMany {
+                input: "1Hz..100Hz:100000000".into(),
+                count: 100_000_000,
+                max: MAX_LIST_POINTS
+            }
+        );
+        let m = e.to_string();
+        assert!(
+            m.contains("100000000 points") && m.contains("1000000"),
+            "{m}"
+        );
+        let v = parse_list(
+            &format!("0rpm..1rpm:{MAX_LIST_POINTS}"),
+            Quantity::AngularSpeed,
+        );
+        assert_eq!(v.unwrap().len(), MAX_LIST_POINTS);
+    }
+
+    /// QA: "1e-9 s" was accepted but "1 ns" refused as an unknown unit.
+    #[test]
+    fn small_time_units() {
+        assert_relative_eq!(parse("3 ns", Quantity::Time).unwrap(), 3e-9);
+        assert_relative_eq!(parse("3 us", Quantity::Time).unwrap(), 3e-6);
+        assert_relative_eq!(parse("3 µs", Quantity::Time).unwrap(), 3e-6);
+        assert_relative_eq!(parse("3 μs", Quantity::Time).unwrap(), 3e-6);
+        // a damping coefficient with ns would be N*s/m; "ns" is not N*s
+        assert!(parse("1 ns/m", Quantity::Damping).is_err());
     }
 }

@@ -266,6 +266,24 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let def = load(&a.def).map_err(bearing_err)?;
     let speeds = output::speeds("--speeds", &a.speeds)?;
+    let whirl_freqs = match &a.whirl {
+        None => None,
+        Some(list) => {
+            let freqs = output::speeds("--whirl", list)?;
+            // each list is capped by the list parser; their product is the table's size
+            let points = speeds.len().saturating_mul(freqs.len());
+            if points > units::MAX_LIST_POINTS {
+                return Err(anyhow!(
+                    "--whirl: {} speeds x {} whirl frequencies = {points} points; a table may have at most {} (use fewer points)",
+                    speeds.len(),
+                    freqs.len(),
+                    units::MAX_LIST_POINTS
+                )
+                .into());
+            }
+            Some(freqs)
+        }
+    };
     let load_n = match &a.load {
         Some(s) => Some(units::parse(s, Quantity::Force).map_err(|e| anyhow!("--load: {e}"))?),
         None => None,
@@ -371,9 +389,9 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
             ),
         )]);
     }
-    let whirl = match &a.whirl {
+    let whirl = match &whirl_freqs {
         None => None,
-        Some(list) => Some(whirl_points(&def, list, load_n, &frame, &speeds)?),
+        Some(freqs) => Some(whirl_points(&def, freqs, load_n, &frame, &speeds)?),
     };
     if a.json {
         output::print_json(
@@ -450,7 +468,7 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
 /// K(ω), C(ω), M of a frequency-dependent definition at every speed and whirl frequency.
 fn whirl_points(
     def: &BearingDef,
-    list: &str,
+    freqs: &[f64],
     load_n: Option<f64>,
     frame: &LoadFrame,
     speeds: &[f64],
@@ -462,13 +480,12 @@ fn whirl_points(
         )
         .into());
     }
-    let freqs = output::speeds("--whirl", list)?;
     let angle = frame.load_direction[1].atan2(frame.load_direction[0]);
-    let table = rotorlab_bearings::whirl_table(def, load_n.unwrap_or(0.0), angle, speeds, &freqs)
+    let table = rotorlab_bearings::whirl_table(def, load_n.unwrap_or(0.0), angle, speeds, freqs)
         .map_err(bearing_err)?;
     let mut v = Vec::with_capacity(speeds.len() * freqs.len());
     for &om in speeds {
-        for &w in &freqs {
+        for &w in freqs {
             let (co, _) = table.at_whirl(om, w).map_err(|e| anyhow!("--whirl: {e}"))?;
             v.push(WhirlPoint {
                 speed_rpm: om * 30.0 / std::f64::consts::PI,

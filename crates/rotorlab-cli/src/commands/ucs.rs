@@ -54,6 +54,13 @@ pub fn stiffness_list(text: &str) -> Result<Vec<f64>, Failure> {
             .trim()
             .parse()
             .map_err(|_| anyhow!("--stiffness: COUNT must be a whole number"))?;
+        if n > units::MAX_LIST_POINTS {
+            return Err(anyhow!(
+                "--stiffness: '{text}' asks for {n} points; a list may have at most {} (use fewer points, or split the sweep)",
+                units::MAX_LIST_POINTS
+            )
+            .into());
+        }
         let (a, b) = (parse(a)?, parse(b)?);
         if !(a > 0.0 && b > a) || n < 2 {
             return Err(anyhow!("--stiffness: need 0 < START < STOP and COUNT >= 2").into());
