@@ -6,7 +6,7 @@
 use crate::error::{Result, TorsionError};
 use crate::model::*;
 use rotorlab_core::Warning;
-use rotorlab_core::units::{Quantity, Value, parse_list};
+use rotorlab_core::units::{Quantity, Value, parse_list, rad_s_to_rpm};
 use serde::Deserialize;
 
 /// The most shaft elements a train may have (the sum of `elements` x sections over the
@@ -341,6 +341,12 @@ fn show(v: &Value) -> String {
         Value::Number(x) => format!("{x}"),
         Value::Text(s) => format!("'{s}'"),
     }
+}
+
+/// A number with at most 9 significant digits, for messages (0.30000000000000004 → "0.3").
+fn g9(x: f64) -> String {
+    let s = format!("{x:.8e}");
+    s.parse::<f64>().map_or(s, |v| v.to_string())
 }
 
 fn orders(v: &Option<Vec<f64>>, field: &str, default: &[f64]) -> Result<Vec<f64>> {
@@ -969,7 +975,11 @@ fn interference(r: &RawInterference) -> Result<InterferenceSpec> {
     if lo > hi {
         return Err(TorsionError::invalid(
             format!("{f}.operating_speeds"),
-            "the minimum speed is above the maximum speed",
+            format!(
+                "give [minimum, maximum]: the minimum speed {} rpm is above the maximum speed {} rpm",
+                g9(rad_s_to_rpm(lo)),
+                g9(rad_s_to_rpm(hi))
+            ),
         ));
     }
     let diagram_max_speed = match &r.diagram_max_speed {
@@ -978,7 +988,11 @@ fn interference(r: &RawInterference) -> Result<InterferenceSpec> {
             if s < hi {
                 return Err(TorsionError::invalid(
                     format!("{f}.diagram_max_speed"),
-                    "must not be below the maximum operating speed",
+                    format!(
+                        "{} rpm must not be below the maximum operating speed {} rpm",
+                        g9(rad_s_to_rpm(s)),
+                        g9(rad_s_to_rpm(hi))
+                    ),
                 ));
             }
             Some(s)
@@ -1123,18 +1137,7 @@ fn interference(r: &RawInterference) -> Result<InterferenceSpec> {
 
 fn forced(r: &RawForced) -> Result<ForcedSpec> {
     let frequencies = list(&r.frequencies, Quantity::Frequency, "forced.frequencies")?;
-    if frequencies.is_empty() {
-        return Err(TorsionError::invalid(
-            "forced.frequencies",
-            "no frequencies",
-        ));
-    }
-    if let Some(w) = frequencies.iter().find(|w| **w < 0.0) {
-        return Err(TorsionError::invalid(
-            "forced.frequencies",
-            format!("frequency {w} rad/s is negative"),
-        ));
-    }
+    crate::forced::check_frequencies(&frequencies)?;
     if r.torque.is_empty() {
         return Err(TorsionError::invalid(
             "forced.torque",
@@ -1173,18 +1176,19 @@ fn curve(c: &RawCurve, field: &str) -> Result<Curve> {
                     ),
                 ));
             }
-            for w in t.speed_fraction.windows(2) {
-                if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
-                    return Err(TorsionError::invalid(
-                        format!("{field}.speed_fraction"),
-                        "the speed fractions must increase",
-                    ));
-                }
-            }
-            if t.speed_fraction.iter().any(|x| !x.is_finite()) {
+            if let Some(x) = t.speed_fraction.iter().find(|x| !x.is_finite()) {
                 return Err(TorsionError::invalid(
                     format!("{field}.speed_fraction"),
-                    "not finite",
+                    format!("speed fraction {x} is not finite"),
+                ));
+            }
+            if let Some(w) = t.speed_fraction.windows(2).find(|w| w[1] <= w[0]) {
+                return Err(TorsionError::invalid(
+                    format!("{field}.speed_fraction"),
+                    format!(
+                        "speed fractions must be strictly increasing, but {} follows {}",
+                        w[1], w[0]
+                    ),
                 ));
             }
             let torque = t
@@ -1315,13 +1319,15 @@ fn transient(r: &RawTransient) -> Result<TransientSpec> {
                     .enumerate()
                     .map(|(k, v)| nonneg(v, Quantity::Time, &format!("{g}.time[{k}]")))
                     .collect::<Result<Vec<_>>>()?;
-                for w in ts.windows(2) {
-                    if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
-                        return Err(TorsionError::invalid(
-                            format!("{g}.time"),
-                            "the times must increase",
-                        ));
-                    }
+                if let Some(w) = ts.windows(2).find(|w| w[1] <= w[0]) {
+                    return Err(TorsionError::invalid(
+                        format!("{g}.time"),
+                        format!(
+                            "times must be strictly increasing, but {} s follows {} s",
+                            g9(w[1]),
+                            g9(w[0])
+                        ),
+                    ));
                 }
                 Load::Table {
                     inertia: inertia.clone(),

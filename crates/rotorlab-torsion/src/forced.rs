@@ -20,6 +20,61 @@ use serde::Serialize;
 /// response is refused as singular.
 pub const RESONANCE_TOLERANCE: f64 = 1e-9;
 
+/// The most excitation frequencies of a sweep: the limit of every `START..STOP:COUNT` list,
+/// [`rotorlab_core::units::MAX_LIST_POINTS`] (1 000 000), also for a list written out as an
+/// array. Documented in docs/torsion.md.
+pub const MAX_FREQUENCIES: usize = rotorlab_core::units::MAX_LIST_POINTS;
+
+/// A frequency (rad/s) in Hz with at most 9 significant digits, for messages ("42", "37.5").
+pub(crate) fn hz_text(w: f64) -> String {
+    let f = rad_s_to_hz(w);
+    let s = format!("{f:.8e}");
+    s.parse::<f64>().map_or(s, |v| v.to_string())
+}
+
+/// Check the excitation frequencies of a sweep (rad/s): at least one, at most
+/// [`MAX_FREQUENCIES`], finite, ≥ 0 and strictly increasing (the peaks are the local maxima
+/// along the list, and the tables and plots give its first and last entries as the range).
+/// Errors name `forced.frequencies` and the offending values in Hz.
+pub fn check_frequencies(w: &[f64]) -> Result<()> {
+    let field = "forced.frequencies";
+    if w.is_empty() {
+        return Err(TorsionError::invalid(field, "no frequencies"));
+    }
+    if w.len() > MAX_FREQUENCIES {
+        return Err(TorsionError::invalid(
+            field,
+            format!(
+                "{} frequencies; a sweep may have at most {MAX_FREQUENCIES}",
+                w.len()
+            ),
+        ));
+    }
+    if let Some(x) = w.iter().find(|x| !x.is_finite()) {
+        return Err(TorsionError::invalid(
+            field,
+            format!("frequency {x} rad/s is not finite"),
+        ));
+    }
+    if let Some(x) = w.iter().find(|x| **x < 0.0) {
+        return Err(TorsionError::invalid(
+            field,
+            format!("frequency {} Hz is negative", hz_text(*x)),
+        ));
+    }
+    if let Some(p) = w.windows(2).find(|p| p[1] <= p[0]) {
+        return Err(TorsionError::invalid(
+            field,
+            format!(
+                "frequencies must be strictly increasing, but {} Hz follows {} Hz",
+                hz_text(p[1]),
+                hz_text(p[0])
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The response of one element over the sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ElementResponse {
@@ -85,6 +140,7 @@ pub struct ForcedResult {
 
 /// The referred complex amplitudes Φ (one vector per frequency) for the torques of `spec`.
 pub fn referred_response(asm: &Assembly, spec: &ForcedSpec) -> Result<Vec<Vec<c64>>> {
+    check_frequencies(&spec.frequencies)?;
     let n = asm.ndof;
     let mut f = vec![c64::new(0.0, 0.0); n];
     for (i, t) in spec.torques.iter().enumerate() {
@@ -132,8 +188,9 @@ pub fn referred_response(asm: &Assembly, spec: &ForcedSpec) -> Result<Vec<Vec<c6
 }
 
 /// Forced response of the train; `omega_n` are its undamped natural frequencies (rad/s) for
-/// labelling the peaks.
+/// labelling the peaks. The frequencies of `spec` must pass [`check_frequencies`].
 pub fn forced(asm: &Assembly, spec: &ForcedSpec, omega_n: &[f64]) -> Result<ForcedResult> {
+    check_frequencies(&spec.frequencies)?;
     let undamped = asm.c_values.iter().all(|c| *c == 0.0);
     if undamped {
         // at a natural frequency the undamped dynamic stiffness is singular; in floating point

@@ -295,7 +295,8 @@ pub enum ExcitationSpec {
 /// `[forced]`: harmonic torques at inertias, swept over frequency.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ForcedSpec {
-    /// excitation frequencies, rad/s
+    /// excitation frequencies, rad/s: strictly increasing, at most
+    /// [`crate::forced::MAX_FREQUENCIES`] ([`crate::forced::check_frequencies`])
     pub frequencies: Vec<f64>,
     /// torques, all at the same frequency
     pub torques: Vec<HarmonicTorque>,

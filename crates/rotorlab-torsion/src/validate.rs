@@ -100,6 +100,16 @@ fn path(
     out
 }
 
+/// "an inertia", "a shaft", "a coupling", "a gear": the indefinite article for an element
+/// kind (by its first letter, which is right for every kind a train has).
+fn with_article(kind: &str) -> String {
+    let vowel = kind
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {kind}", if vowel { "an" } else { "a" })
+}
+
 /// Check the train and resolve its topology. Errors name the element and field.
 pub fn check(train: &Train) -> Result<Topology> {
     let names: Vec<String> = train.inertias.iter().map(|i| i.name.clone()).collect();
@@ -135,7 +145,8 @@ pub fn check(train: &Train) -> Result<Topology> {
             return Err(TorsionError::invalid(
                 field,
                 format!(
-                    "the name '{name}' is already used by a {prev}; every inertia, shaft, coupling and gear needs its own name"
+                    "the name '{name}' is already used by {}; every inertia, shaft, coupling and gear needs its own name",
+                    with_article(&prev)
                 ),
             ));
         }

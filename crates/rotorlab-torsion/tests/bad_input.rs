@@ -140,7 +140,22 @@ fn unknown_names_and_duplicates() {
     invalid(
         &format!("{PAIR}[[shaft]]\nname = \"a\"\nfrom = \"a\"\nto = \"b\"\nstiffness = 1\n"),
         "shaft 'a'.name",
-        &["already used by a inertia"],
+        &["already used by an inertia"],
+    );
+    // QA: "already used by a inertia"; every kind gets its article
+    invalid(
+        &format!(
+            "{PAIR}[[shaft]]\nname = \"s\"\nfrom = \"a\"\nto = \"b\"\nstiffness = 1\n[[coupling]]\nname = \"s\"\nfrom = \"a\"\nto = \"b\"\nstiffness = 1\n"
+        ),
+        "coupling 's'.name",
+        &["already used by a shaft"],
+    );
+    invalid(
+        &format!(
+            "{PAIR}[[coupling]]\nname = \"c\"\nfrom = \"a\"\nto = \"b\"\nstiffness = 1\n[[gear]]\nname = \"c\"\nfrom = \"a\"\nto = \"b\"\nspeed_ratio = 1\n"
+        ),
+        "gear 'c'.name",
+        &["already used by a coupling"],
     );
     invalid(
         &format!("{PAIR}[[gear]]\nname = \"g\"\nfrom = \"a\"\nto = \"ground\"\nspeed_ratio = 1\n"),
@@ -321,5 +336,113 @@ fn absurd_element_counts() {
         &three,
         "shaft 't'.elements",
         &["with 100000 in the shafts before"],
+    );
+}
+
+/// QA: `frequencies = ["42 Hz", "10 Hz", "50 Hz", "20 Hz", "30 Hz"]` ran, printed the range
+/// "42.000-30.000 Hz" and reported a peak at 10 Hz (a neighbour in the list, not in frequency)
+/// while missing the 42 Hz one. Every list that is read in order must be strictly increasing;
+/// the error names the field and the two values (as the lateral crate's speed lists do). The
+/// same check guards a train built in code.
+#[test]
+fn lists_must_increase() {
+    let free = format!(
+        "{PAIR}[[shaft]]\nname = \"s\"\nfrom = \"a\"\nto = \"b\"\nstiffness = 1e4\ndamping = 1\n"
+    );
+    let forced = |f: &str| {
+        format!(
+            "{free}[forced]\nfrequencies = {f}\n[[forced.torque]]\ninertia = \"a\"\namplitude = 1\n"
+        )
+    };
+    invalid(
+        &forced(r#"["42 Hz", "10 Hz", "50 Hz", "20 Hz", "30 Hz"]"#),
+        "forced.frequencies",
+        &["strictly increasing", "10 Hz follows 42 Hz"],
+    );
+    // a repeated value, in any unit (600 rpm is 10 Hz), and a range with START = STOP
+    invalid(
+        &forced(r#"["5 Hz", "10 Hz", "600 rpm"]"#),
+        "forced.frequencies",
+        &["10 Hz follows 10 Hz"],
+    );
+    invalid(
+        &forced(r#""2Hz..2Hz:3""#),
+        "forced.frequencies",
+        &["2 Hz follows 2 Hz"],
+    );
+    // increasing lists still run
+    let t = parse(&forced(r#"["5 Hz", "10 Hz", "37.5 Hz"]"#), "ok.toml").unwrap();
+    assert_eq!(t.forced.as_ref().unwrap().frequencies.len(), 3);
+    // a train built in code: the analysis refuses the unsorted list too
+    let mut t = t;
+    t.forced.as_mut().unwrap().frequencies.reverse();
+    let e = analyse(&t, &Options::default()).unwrap_err();
+    assert!(
+        matches!(&e, TorsionError::Invalid { field, message } if field == "forced.frequencies" && message.contains("10 Hz follows 37.5 Hz")),
+        "{e}"
+    );
+    // transient load tables and motor torque-speed tables
+    invalid(
+        &format!(
+            "{free}[transient]\nduration = \"1 s\"\n[[transient.load]]\ntype = \"table\"\ninertia = \"a\"\ntime = [\"0 s\", \"1 s\", \"0.5 s\"]\ntorque = [0, 1, 2]\n"
+        ),
+        "transient.load[0].time",
+        &["strictly increasing", "0.5 s follows 1 s"],
+    );
+    invalid(
+        &format!(
+            "{free}[transient]\nduration = \"1 s\"\n[[transient.load]]\ntype = \"table\"\ninertia = \"a\"\ntime = [\"0 s\", \"100 ms\", \"0.1 s\"]\ntorque = [0, 1, 2]\n"
+        ),
+        "transient.load[0].time",
+        &["0.1 s follows 0.1 s"],
+    );
+    invalid(
+        &format!(
+            "{free}[transient]\nduration = \"1 s\"\n[[transient.load]]\ntype = \"motor_start\"\ninertia = \"a\"\nline_frequency = \"50 Hz\"\npoles = 2\naverage_torque = {{ speed_fraction = [0, 0.8, 0.5], torque = [1, 2, 3] }}\n"
+        ),
+        "transient.load[0].average_torque.speed_fraction",
+        &["strictly increasing", "0.5 follows 0.8"],
+    );
+    // the interference operating range is [minimum, maximum]
+    invalid(
+        &format!("{free}[interference]\noperating_speeds = [\"3600 rpm\", \"3000 rpm\"]\n"),
+        "interference.operating_speeds",
+        &["minimum speed 3600 rpm", "maximum speed 3000 rpm"],
+    );
+    invalid(
+        &format!(
+            "{free}[interference]\noperating_speeds = [\"3000 rpm\", \"3600 rpm\"]\ndiagram_max_speed = \"50 Hz\"\n"
+        ),
+        "interference.diagram_max_speed",
+        &["3000 rpm must not be below", "3600 rpm"],
+    );
+}
+
+/// QA: `frequencies = "1Hz..100Hz:100000000"` hung and would have used about 12 GB. A sweep has
+/// at most 1 000 000 frequencies (the limit of every `START..STOP:COUNT` list); the range is
+/// refused before it is allocated, naming the field and the count, and a list built in code
+/// (or written out as an array) is refused by the same limit.
+#[test]
+fn forced_sweep_is_capped() {
+    assert_eq!(rotorlab_torsion::forced::MAX_FREQUENCIES, 1_000_000);
+    let free = format!(
+        "{PAIR}[[shaft]]\nname = \"s\"\nfrom = \"a\"\nto = \"b\"\nstiffness = 1e4\ndamping = 1\n"
+    );
+    invalid(
+        &format!(
+            "{free}[forced]\nfrequencies = \"1Hz..100Hz:100000000\"\n[[forced.torque]]\ninertia = \"a\"\namplitude = 1\n"
+        ),
+        "forced.frequencies",
+        &["100000000 points", "at most 1000000"],
+    );
+    let ok: Vec<f64> = (1..=1_000_000).map(|i| i as f64).collect();
+    rotorlab_torsion::forced::check_frequencies(&ok).unwrap();
+    let more: Vec<f64> = (1..=1_000_001).map(|i| i as f64).collect();
+    let e = rotorlab_torsion::forced::check_frequencies(&more).unwrap_err();
+    assert!(
+        e.to_string().starts_with(
+            "forced.frequencies: 1000001 frequencies; a sweep may have at most 1000000"
+        ),
+        "{e}"
     );
 }
