@@ -284,6 +284,107 @@ fn wind_tunnel_fan_study() {
     );
 }
 
+/// The rows of the damped-root table: (damped Hz, |λ| Hz, ζ or None, category).
+fn damped_table(out: &str) -> Vec<(f64, f64, Option<f64>, String)> {
+    let mut lines = out.lines().skip_while(|l| *l != "damped roots:").skip(2);
+    let mut rows = Vec::new();
+    for l in lines.by_ref() {
+        let t: Vec<&str> = l.split_whitespace().collect();
+        if t.len() != 6 || t[0].parse::<usize>().is_err() {
+            break;
+        }
+        rows.push((
+            t[1].parse().unwrap(),
+            t[2].parse().unwrap(),
+            t[3].parse().ok(),
+            t[5].to_string(),
+        ));
+    }
+    rows
+}
+
+/// QA: the damped-root table printed only as many rows as the train has DOFs, so a train with
+/// real roots (the rigid-body root 0 and an overdamped one: 4 roots for 3 DOFs) lost its highest
+/// oscillatory root, 42.36 Hz. Every root is printed and agrees with numpy's state-space
+/// eigenvalues (testdata/torsion/damped_roots_numpy.json, tools/torsion/damped_roots_numpy.py)
+/// to the printed digits: ±0.00006 Hz for 4 decimals, ±0.000006 for ζ with 5. The wind tunnel
+/// fan (11 DOFs, 12 roots in the JSON) prints all 12, its highest at 789.16 Hz included.
+#[test]
+fn damped_root_table_has_every_root() {
+    let text = std::fs::read_to_string(repo("testdata/torsion/damped_roots_numpy.json")).unwrap();
+    let want: Value = serde_json::from_str(&text).unwrap();
+    let want = want["roots"].as_array().unwrap();
+    let train = repo("testdata/torsion/overdamped_root.toml");
+    let (code, out, err) = run(&["torsion", &train]);
+    assert_eq!(code, 0, "{err}");
+    let rows = damped_table(&out);
+    assert_eq!(rows.len(), 4, "{out}");
+    assert_eq!(
+        json(&["torsion", &train, "--json"])["damped_roots"]
+            .as_array()
+            .unwrap()
+            .len(),
+        4
+    );
+    for ((fd, fu, z, cat), w) in rows.iter().zip(want) {
+        let wd = w["damped_frequency_hz"].as_f64().unwrap();
+        let wu = w["undamped_frequency_hz"].as_f64().unwrap();
+        assert!((fd - wd).abs() <= 6e-5, "{fd} vs {wd}\n{out}");
+        assert!((fu - wu).abs() <= 6e-5, "{fu} vs {wu}\n{out}");
+        match (z, w["damping_ratio"].as_f64()) {
+            (Some(z), Some(wz)) if cat != "rigid_body" => {
+                assert!((z - wz).abs() <= 6e-6, "{z} vs {wz}\n{out}")
+            }
+            (None, _) => assert_eq!(cat, "rigid_body", "{out}"),
+            other => panic!("{other:?}\n{out}"),
+        }
+    }
+    assert_eq!(rows[0].3, "rigid_body");
+    assert_eq!(rows[1].3, "overdamped");
+    assert!(rows[3].0 > 42.35 && rows[3].0 < 42.37, "{out}");
+    // the example: as many rows as the JSON has roots, the highest included
+    let fan = example("wind_tunnel_fan.toml");
+    let (code, out, err) = run(&["torsion", &fan, "-q"]);
+    assert_eq!(code, 0, "{err}");
+    let rows = damped_table(&out);
+    let v = json(&["torsion", &fan, "--json", "-q"]);
+    let roots = v["damped_roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 12);
+    assert_eq!(rows.len(), roots.len(), "{out}");
+    let top = roots[11]["undamped_frequency_hz"].as_f64().unwrap();
+    assert!(
+        (rows[11].1 - top).abs() <= 6e-5 && top > 789.0,
+        "{top}\n{out}"
+    );
+    assert!(!out.contains("higher damped roots"), "{out}");
+    // a chain of 25 lightly damped inertias with a damper to ground: 26 roots (λ = 0 and
+    // λ = −c/J of the rigid-body mode, 24 pairs). The natural-frequency table stops after 20
+    // (the rigid-body mode and 19 elastic ones), so the root table stops at the same frequency:
+    // the two real roots and 19 pairs, and says that 5 are left out
+    let mut t = String::new();
+    for i in 0..25 {
+        t += &format!("[[inertia]]\nname = \"J{i}\"\ninertia = 1\n");
+        if i > 0 {
+            t += &format!(
+                "[[shaft]]\nname = \"k{i}\"\nfrom = \"J{}\"\nto = \"J{i}\"\nstiffness = 1e6\ndamping = 1\n",
+                i - 1
+            );
+        }
+    }
+    t = t.replace(
+        "[[inertia]]\nname = \"J24\"\ninertia = 1\n",
+        "[[inertia]]\nname = \"J24\"\ninertia = 1\ndamping = 2\n",
+    );
+    let chain = tmp("damped_chain.toml");
+    std::fs::write(&chain, t).unwrap();
+    let (code, out, err) = run(&["torsion", chain.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let rows = damped_table(&out);
+    assert_eq!(rows.len(), 21, "{out}");
+    assert_eq!(rows[1].3, "overdamped");
+    assert!(out.contains("… 5 higher damped roots up to"), "{out}");
+}
+
 #[test]
 fn errors_and_exit_codes() {
     let bad = tmp("bad_ratio.toml");

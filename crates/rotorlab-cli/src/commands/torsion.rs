@@ -3,6 +3,7 @@
 use crate::Failure;
 use crate::output::{self, Context};
 use anyhow::Context as _;
+use rotorlab_torsion::modes::DampedRoot;
 use rotorlab_torsion::{Options, TorsionError, TorsionResult};
 use std::path::PathBuf;
 
@@ -98,6 +99,22 @@ fn mpa(v: Option<f64>) -> String {
     v.map_or("-".into(), |s| format!("{:.3}", s / 1e6))
 }
 
+/// How many damped roots the table prints: all of them when every natural frequency is printed
+/// (a train has more roots than DOFs when some are real: the rigid-body root and overdamped
+/// ones); when the natural-frequency table stops after `rows` frequencies, the roots up to the
+/// middle between the last frequency printed and the first left out (the roots are ascending
+/// in |λ|).
+fn damped_rows(roots: &[DampedRoot], natural_hz: &[f64], rows: usize) -> usize {
+    if rows >= natural_hz.len() || rows == 0 {
+        return roots.len();
+    }
+    let cut = 0.5 * (natural_hz[rows - 1] + natural_hz[rows]);
+    roots
+        .iter()
+        .take_while(|x| x.undamped_frequency_hz <= cut)
+        .count()
+}
+
 fn print_tables(r: &TorsionResult) {
     println!(
         "Torsional analysis of {}: {} inertias, {} DOFs, referred to '{}' (referred inertia {:.6e} kg*m^2)",
@@ -156,7 +173,8 @@ fn print_tables(r: &TorsionResult) {
             "{:>4}  {:>12}  {:>12}  {:>10}  {:>10}  category",
             "root", "damped (Hz)", "|λ| (Hz)", "zeta", "log dec"
         );
-        for (i, x) in d.iter().enumerate().take(rows) {
+        let shown = damped_rows(d, &r.natural_frequencies_hz, rows);
+        for (i, x) in d.iter().enumerate().take(shown) {
             println!(
                 "{:>4}  {:>12.4}  {:>12.4}  {:>10}  {:>10}  {}",
                 i + 1,
@@ -165,6 +183,13 @@ fn print_tables(r: &TorsionResult) {
                 output::opt(x.damping_ratio, 5),
                 output::opt(x.log_dec, 4),
                 x.category
+            );
+        }
+        if shown < d.len() {
+            println!(
+                "… {} higher damped roots up to {:.4} Hz (all in --json)",
+                d.len() - shown,
+                d.last().map_or(0.0, |x| x.undamped_frequency_hz)
             );
         }
     }
