@@ -137,7 +137,9 @@ pub struct ResidualOut {
     pub amplitude: f64,
     /// the sensor's units
     pub units: String,
-    /// predicted phase, deg
+    /// predicted phase, deg. Meaningless when the predicted amplitude is zero to round-off
+    /// (an exact fit: as many readings as planes); see [`ResidualOut::phase_is_defined`].
+    /// Kept as a number in the JSON; the text table prints "-".
     pub angle_deg: f64,
     /// as-found amplitude (fitted), in `units`
     pub as_found_amplitude: f64,
@@ -147,6 +149,18 @@ pub struct ResidualOut {
     pub installed_amplitude: f64,
     /// whether the row entered the objective (modal balancing uses the modal speeds only)
     pub in_objective: bool,
+}
+
+/// A predicted residual amplitude at or below this fraction of the as-found amplitude is zero to
+/// round-off (the residual of an exact fit comes out at about 1e-16 of it): its phase is noise.
+pub const RESIDUAL_ROUNDOFF: f64 = 1e-9;
+
+impl ResidualOut {
+    /// Whether `angle_deg` means anything: false when `amplitude` is at or below
+    /// [`RESIDUAL_ROUNDOFF`] × `as_found_amplitude` (or is 0).
+    pub fn phase_is_defined(&self) -> bool {
+        self.amplitude > RESIDUAL_ROUNDOFF * self.as_found_amplitude && self.amplitude > 0.0
+    }
 }
 
 /// Readings of one sensor and speed over the runs (for the record and the polar plots).
@@ -533,7 +547,7 @@ pub fn balance(job: &Job, opts: &BalanceOptions) -> Result<BalanceResult> {
         let qs: Vec<String> = job
             .sensors
             .iter()
-            .map(|s| format!("'{}' {:?}", s.name, s.unit.quantity).to_lowercase())
+            .map(|s| format!("'{}' {}", s.name, s.unit.quantity.name()))
             .collect();
         return Err(BalanceError::invalid(
             "sensors",

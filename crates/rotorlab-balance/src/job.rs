@@ -845,7 +845,19 @@ pub fn validate(jf: &JobFile, base: Option<&Path>) -> Result<Job> {
         let max_unbalance = match &p.max_weight {
             Some(s) => {
                 let a = amount(&f("max_weight"), s)?;
-                Some(a.unbalance(&f("max_weight"), radius_m)?)
+                let u = a.unbalance(&f("max_weight"), radius_m)?;
+                // a limit of 0 would give 0 g corrections with meaningless angles
+                if u <= 0.0 {
+                    return Err(BalanceError::invalid(
+                        f("max_weight"),
+                        format!(
+                            "plane '{}': max_weight '{}' must be > 0 (the largest correction allowed in the plane; leave it out for no limit)",
+                            p.name,
+                            s.trim()
+                        ),
+                    ));
+                }
+                Some(u)
             }
             None => None,
         };
@@ -997,10 +1009,22 @@ pub fn validate(jf: &JobFile, base: Option<&Path>) -> Result<Job> {
                     format!("a weight named '{wname}' is already on the rotor"),
                 ));
             }
+            let u = weight(&format!("{f}.weight"), &a.weight, &planes[j], &conv)?;
+            if u.norm() == 0.0 {
+                // it would change nothing, and the plane would be reported as having no trial run
+                return Err(BalanceError::invalid(
+                    format!("{f}.weight"),
+                    format!(
+                        "trial weight {} must be > 0 (run '{name}', plane '{}'): a zero weight changes nothing, so the run gives no influence coefficients",
+                        a.weight.split('@').next().unwrap_or("").trim(),
+                        planes[j].name
+                    ),
+                ));
+            }
             on.push(Weight {
                 name: wname,
                 plane: j,
-                u: weight(&format!("{f}.weight"), &a.weight, &planes[j], &conv)?,
+                u,
             });
         }
         let mut state = vec![C64::new(0.0, 0.0); planes.len()];

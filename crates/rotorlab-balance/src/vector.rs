@@ -291,6 +291,24 @@ pub enum VibQuantity {
 }
 
 impl VibQuantity {
+    /// Name in messages: "displacement", "velocity", "acceleration".
+    pub fn name(self) -> &'static str {
+        match self {
+            VibQuantity::Displacement => "displacement",
+            VibQuantity::Velocity => "velocity",
+            VibQuantity::Acceleration => "acceleration",
+        }
+    }
+
+    /// The name with its article: "a displacement", "a velocity", "an acceleration".
+    pub fn with_article(self) -> &'static str {
+        match self {
+            VibQuantity::Displacement => "a displacement",
+            VibQuantity::Velocity => "a velocity",
+            VibQuantity::Acceleration => "an acceleration",
+        }
+    }
+
     /// SI unit
     pub fn si_unit(self) -> &'static str {
         match self {
@@ -396,10 +414,11 @@ pub fn reading_si(field: &str, p: &Polar, sensor: &VibUnit) -> Result<f64> {
                 return Err(BalanceError::invalid(
                     field,
                     format!(
-                        "inconsistent units: '{u}' is a {:?} unit but the sensor measures {:?} in {}",
-                        q, sensor.quantity, sensor.label
-                    )
-                    .to_lowercase(),
+                        "inconsistent units: '{u}' is {} unit but the sensor measures {} in {}",
+                        q.with_article(),
+                        sensor.quantity.name(),
+                        sensor.label
+                    ),
                 ));
             }
             (f, p.kind.unwrap_or(sensor.kind))

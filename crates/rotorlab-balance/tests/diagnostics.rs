@@ -329,3 +329,109 @@ fn darlow_zero_column_is_dependent() {
     assert_eq!(s[1].column, 1);
     assert_eq!(s[1].significance, 0.0);
 }
+
+/// QA: a trial weight of 0 g gave "plane 'P' has no trial run"; `max_weight = "0 g"` gave 0 g
+/// corrections with meaningless angles. Both are refused, naming the field, the run or plane
+/// and the value; a negative one was refused before (parse) and still is.
+#[test]
+fn zero_trial_weight_and_zero_limit() {
+    let run = |w: &str| {
+        format!(
+            "{HEAD}[[runs]]\nname = \"as found\"\nreadings = {{ S = \"80@130\" }}\n[[runs]]\nname = \"trial\"\nadd = [{{ name = \"T\", plane = \"P\", weight = \"{w}\" }}]\nreadings = {{ S = \"83.8@112.6\" }}\n"
+        )
+    };
+    for w in ["0 g@0", "0 g*mm@45", "0.0 oz@10"] {
+        let e = err(&run(w));
+        let m = e.to_string();
+        let mag = w.split('@').next().unwrap();
+        assert!(
+            m.starts_with(&format!(
+                "runs[1].add[0].weight: trial weight {mag} must be > 0 (run 'trial', plane 'P')"
+            )),
+            "{m}"
+        );
+        assert!(e.is_input());
+    }
+    assert!(
+        err(&run("-10 g@0"))
+            .to_string()
+            .contains("runs[1].add[0].weight")
+    );
+    // the same job with a real trial weight balances
+    let job = parse_job(&run("10 g@0"), None).unwrap();
+    assert!(balance(&job, &BalanceOptions::default()).is_ok());
+    // max_weight
+    let limited = |lim: &str| {
+        run("10 g@0").replace(
+            "radius = \"100 mm\"\n",
+            &format!("radius = \"100 mm\"\nmax_weight = \"{lim}\"\n"),
+        )
+    };
+    for lim in ["0 g", "0 g*mm"] {
+        let m = err(&limited(lim)).to_string();
+        assert!(
+            m.starts_with(&format!(
+                "planes[0].max_weight: plane 'P': max_weight '{lim}' must be > 0"
+            )),
+            "{m}"
+        );
+    }
+    assert!(
+        err(&limited("-1 g"))
+            .to_string()
+            .starts_with("planes[0].max_weight")
+    );
+    let job = parse_job(&limited("5 g"), None).unwrap();
+    let r = balance(&job, &BalanceOptions::default()).unwrap();
+    assert!(r.corrections[0].at_limit && (r.corrections[0].mass - 5.0).abs() < 1e-6);
+}
+
+/// QA: the inconsistent-units errors lowercased the sensor names ('s1' for a sensor named S1);
+/// they keep the user's spelling, and the quantity gets its article ("an acceleration unit").
+#[test]
+fn unit_errors_keep_sensor_names() {
+    let four = "[machine]\nspeed = \"3000 rpm\"\n[[planes]]\nname = \"P\"\nradius = \"100 mm\"\n\
+                [[sensors]]\nname = \"S1\"\nunits = \"um pp\"\n[[sensors]]\nname = \"Brg-Outboard\"\nunits = \"mm/s pk\"\n\
+                [[runs]]\nname = \"as found\"\nreadings = { S1 = \"40@10\", Brg-Outboard = \"3@50\" }\n\
+                [[runs]]\nname = \"t\"\nadd = [{ plane = \"P\", weight = \"10 g@0\" }]\nreadings = { S1 = \"50@10\", Brg-Outboard = \"4@60\" }\n";
+    let m = err(four).to_string();
+    assert!(
+        m.contains("('S1' displacement, 'Brg-Outboard' velocity)"),
+        "{m}"
+    );
+    let m = err(&format!(
+        "{HEAD}[[runs]]\nname = \"as found\"\nreadings = {{ S = \"4 g@10\" }}\n"
+    ))
+    .to_string();
+    assert!(
+        m.contains("'g' is an acceleration unit but the sensor measures displacement in um pk-pk"),
+        "{m}"
+    );
+}
+
+/// The predicted residual of an exact fit (as many readings as planes) is zero up to round-off
+/// (a square, nonsingular system solved exactly); its phase is then noise and
+/// `phase_is_defined` says so. With more readings than planes (Goodman, least squares) the
+/// residual is not zero and its phase is defined.
+#[test]
+fn residual_phase_of_an_exact_fit() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/balancing");
+    let exact = rotorlab_balance::balance_file(
+        &dir.join("two_plane_trial_runs.toml"),
+        &BalanceOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(exact.predicted_residual.len(), 2);
+    for p in &exact.predicted_residual {
+        assert!(
+            p.amplitude <= 1e-12 * p.as_found_amplitude,
+            "{}",
+            p.amplitude
+        );
+        assert!(!p.phase_is_defined());
+        assert!(p.angle_deg.is_finite());
+    }
+    let ls = rotorlab_balance::balance_file(&dir.join("goodman.toml"), &BalanceOptions::default())
+        .unwrap();
+    assert!(ls.predicted_residual.iter().all(|p| p.phase_is_defined()));
+}
