@@ -140,6 +140,48 @@ fn balance_examples() {
     }
 }
 
+/// QA: the predicted residual of an exact fit (2 readings, 2 planes: zero up to round-off,
+/// about 4e-14 um) printed a phase of 315.0 deg. The table prints "-" for it; the JSON keeps
+/// the number (docs/balancing.md). A residual that is not zero (Goodman's least squares)
+/// keeps its phase in the table.
+#[test]
+fn residual_phase_of_a_zero_residual() {
+    let job = repo("examples/balancing/two_plane_trial_runs.toml");
+    let (code, out, err) = run(&["balance", &job]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<Vec<&str>> = out
+        .lines()
+        .skip_while(|l| !l.starts_with("predicted residual"))
+        .skip(2)
+        .take_while(|l| !l.trim().is_empty())
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    assert_eq!(rows.len(), 2, "{out}");
+    for r in &rows {
+        assert_eq!((r[3], r[4]), ("0.0000", "-"), "{out}");
+    }
+    let v = json(&["balance", &job, "--json"]);
+    for p in v["predicted_residual"].as_array().unwrap() {
+        assert!(
+            p["amplitude"].as_f64().unwrap() < 1e-12 * p["as_found_amplitude"].as_f64().unwrap()
+        );
+        assert!(p["angle_deg"].is_f64());
+    }
+    let (code, out, _) = run(&["balance", &repo("examples/balancing/goodman.toml")]);
+    assert_eq!(code, 0);
+    let phases: Vec<&str> = out
+        .lines()
+        .skip_while(|l| !l.starts_with("predicted residual"))
+        .skip(2)
+        .take_while(|l| !l.trim().is_empty())
+        .map(|l| l.split_whitespace().nth(4).unwrap())
+        .collect();
+    assert!(
+        !phases.is_empty() && phases.iter().all(|p| p.parse::<f64>().is_ok()),
+        "{out}"
+    );
+}
+
 /// --plot writes the polar construction of each sensor/speed and the corrections as SVG.
 #[test]
 fn balance_plots() {

@@ -178,13 +178,19 @@ fn print_tables(r: &BalanceResult) {
             "sensor", "rpm", "as found", "predicted", "phase deg", "reduction %"
         );
         for p in &r.predicted_residual {
+            // the phase of a residual that is zero to round-off is noise
+            let phase = if p.phase_is_defined() {
+                format!("{:.1}", p.angle_deg)
+            } else {
+                "-".to_string()
+            };
             println!(
-                "{:>12}  {:>9.0}  {:>12.4}  {:>12.4}  {:>9.1}  {:>12.1}  {}{}",
+                "{:>12}  {:>9.0}  {:>12.4}  {:>12.4}  {:>9}  {:>12.1}  {}{}",
                 p.sensor,
                 p.speed_rpm,
                 p.as_found_amplitude,
                 p.amplitude,
-                p.angle_deg,
+                phase,
                 p.reduction_percent,
                 p.units,
                 if p.in_objective {
