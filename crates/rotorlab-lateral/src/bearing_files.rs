@@ -23,11 +23,14 @@ pub type Calculator<'a> =
 /// A bearing calculator that also takes the whirl frequencies of a frequency-dependent table
 /// (rad/s; `None`: the calculator's default): definition file, load (N), load direction (rad),
 /// speeds (rad/s), whirl frequencies → coefficient table; errors as text.
-pub type WhirlCalculator<'a> = dyn Fn(&std::path::Path, f64, f64, &[f64], Option<&[f64]>) -> Result<CoefficientTable, String>
-    + 'a;
+pub type WhirlCalculator<'a> = WhirlCalculatorOf<'a, String>;
 
-/// What a definition file is to the model ([`SupportRole`]); errors as text.
-pub type RoleQuery<'a> = dyn Fn(&std::path::Path) -> Result<SupportRole, String> + 'a;
+/// [`WhirlCalculator`] with any error type (displayed in the message).
+pub type WhirlCalculatorOf<'a, E> =
+    dyn Fn(&std::path::Path, f64, f64, &[f64], Option<&[f64]>) -> Result<CoefficientTable, E> + 'a;
+
+/// What a definition file is to the model ([`SupportRole`]), with any error type.
+pub type RoleQuery<'a, E> = dyn Fn(&std::path::Path) -> Result<SupportRole, E> + 'a;
 
 /// Fill in the coefficients of every bearing-file bearing of `model` with `calc`, every file
 /// taken as a journal bearing ([`SupportRole::Journal`]; use [`resolve_with_roles`] when the
@@ -56,7 +59,7 @@ pub fn resolve(model: &mut RotorModel, calc: &Calculator) -> Result<(), LateralE
 /// ([`SupportRole::Journal`]; use [`resolve_with_roles`] when the files may hold seals or
 /// dampers).
 pub fn resolve_whirl(model: &mut RotorModel, calc: &WhirlCalculator) -> Result<(), LateralError> {
-    resolve_with_roles(model, calc, &|_| Ok(SupportRole::Journal))
+    resolve_with_roles(model, calc, &|_| Ok::<_, String>(SupportRole::Journal))
 }
 
 /// Fill in the coefficients of every bearing-file bearing of `model` with `calc`, passing each
@@ -70,10 +73,14 @@ pub fn resolve_whirl(model: &mut RotorModel, calc: &WhirlCalculator) -> Result<(
 ///   a `load` in the entry is refused. A seal's connection becomes a
 ///   [`ConnectionKind::Seal`] (API 617's bearing-only checks and the stability breakdown then
 ///   treat it as one).
-pub fn resolve_with_roles(
+///
+/// `calc` is a [`WhirlCalculator`] with any displayable error (e.g.
+/// `rotorlab_bearings::table_for_rotor_whirl`); `role` gives what a definition file is to the
+/// model (e.g. `rotorlab_bearings::rotor_role`).
+pub fn resolve_with_roles<E1: std::fmt::Display, E2: std::fmt::Display>(
     model: &mut RotorModel,
-    calc: &WhirlCalculator,
-    role: &RoleQuery,
+    calc: &WhirlCalculatorOf<E1>,
+    role: &RoleQuery<E2>,
 ) -> Result<(), LateralError> {
     if model.bearing_files.is_empty() {
         return Ok(());

@@ -115,7 +115,7 @@ fn seals_and_dampers_in_bearings_carry_no_static_load() {
         );
         let mut m = parse(&text, "rotor.toml").unwrap();
         let calls = RefCell::new(Vec::new());
-        resolve_with_roles(
+        resolve_with_roles::<String, String>(
             &mut m,
             &|p, w, _, s, _| {
                 calls.borrow_mut().push((p.to_path_buf(), w));
@@ -146,7 +146,7 @@ fn seals_and_dampers_in_bearings_carry_no_static_load() {
             "bearing = { file = \"brg.toml\" }",
         );
         let mut m = parse(&text, "rotor.toml").unwrap();
-        let e = resolve_with_roles(&mut m, &|_, _, _, s, _| Ok(table(s)), &|p| {
+        let e = resolve_with_roles::<String, String>(&mut m, &|_, _, _, s, _| Ok(table(s)), &|p| {
             Ok(if p.ends_with("seal.toml") {
                 role
             } else {

@@ -27,10 +27,8 @@ pub fn load_model(
     let mut m = rotorlab_lateral::load_model(path)?;
     rotorlab_lateral::bearing_files::resolve_with_roles(
         &mut m,
-        &|p, w, a, s, f| {
-            rotorlab_bearings::table_for_rotor_whirl(p, w, a, s, f).map_err(|e| e.to_string())
-        },
-        &|p| rotorlab_bearings::rotor_role(p).map_err(|e| e.to_string()),
+        &rotorlab_bearings::table_for_rotor_whirl,
+        &rotorlab_bearings::rotor_role,
     )?;
     Ok(m)
 }
