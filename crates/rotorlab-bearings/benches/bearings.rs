@@ -75,7 +75,7 @@ fn main() {
         println!(
             "grid {nt:>3} x {:>2}: eps {:.6}  kxx {:.6e} N/m  cyy {:.6e} N*s/m  ({:.1} ms)",
             2 * nz,
-            p.eccentricity_ratio,
+            p.eccentricity_ratio.unwrap(),
             p.k[0][0],
             p.c[1][1],
             t.elapsed().as_secs_f64() * 1e3

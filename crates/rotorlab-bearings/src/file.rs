@@ -20,7 +20,8 @@ struct Raw {
     length: Value,
     clearance: Value,
     viscosity: Option<Value>,
-    oil: Option<RawOil>,
+    /// `"ISO VG 32"` or a table ([`RawOilData`]); read by hand so that an unknown key is named
+    oil: Option<toml::Value>,
     temperature: Option<Value>,
     model: Option<String>,
     film: Option<String>,
@@ -45,17 +46,46 @@ struct Raw {
     turbulence: Option<String>,
 }
 
-/// `oil = "ISO VG 32"` or `oil = { viscosity_40C = "32 cSt", viscosity_100C = "5.4 cSt" }`.
+/// `oil = { viscosity_40C = "32 cSt", viscosity_100C = "5.4 cSt" }` (or `oil = "ISO VG 32"`).
 #[derive(Debug, Deserialize)]
-#[serde(untagged)]
+#[serde(deny_unknown_fields)]
+struct RawOilData {
+    #[serde(rename = "viscosity_40C")]
+    nu40: Value,
+    #[serde(rename = "viscosity_100C")]
+    nu100: Value,
+}
+
+/// An `oil` entry: a grade name or the data-sheet viscosities.
 enum RawOil {
     Grade(String),
-    Data {
-        #[serde(rename = "viscosity_40C")]
-        nu40: Value,
-        #[serde(rename = "viscosity_100C")]
-        nu100: Value,
-    },
+    Data(RawOilData),
+}
+
+impl RawOil {
+    /// Read `oil` (a string or a table); errors name the unknown or missing key.
+    fn read(v: &toml::Value, file: &str) -> Result<Self, BearingError> {
+        match v {
+            toml::Value::String(s) => Ok(RawOil::Grade(s.clone())),
+            toml::Value::Table(t) => {
+                from_table::<RawOilData>(t, file)
+                    .map(RawOil::Data)
+                    .map_err(|e| match e {
+                        BearingError::File { file, message } => BearingError::File {
+                            file,
+                            message: format!("oil: {message}"),
+                        },
+                        e => e,
+                    })
+            }
+            other => Err(BearingError::invalid(
+                format!("{file}: oil"),
+                format!(
+                    "{other} is neither a grade (oil = \"ISO VG 32\") nor the data-sheet viscosities (oil = {{ viscosity_40C = \"32 cSt\", viscosity_100C = \"5.4 cSt\" }})"
+                ),
+            )),
+        }
+    }
 }
 
 /// `pivot = { type = "ball-in-socket", pivot_radius, socket_radius, youngs_modulus, poisson }`
@@ -286,9 +316,130 @@ impl BearingDef {
         )
     }
 
+    /// The lubricant's (or the seal fluid's) dynamic viscosity, Pa·s — given, or computed
+    /// from `oil` and `temperature`; `None` for rolling-element and magnetic bearings and
+    /// gas labyrinths (whose gas viscosity depends on the temperature law).
+    pub fn viscosity_pa_s(&self) -> Option<f64> {
+        match self {
+            BearingDef::Short { bearing, .. } => Some(bearing.viscosity_pa_s),
+            BearingDef::Long { bearing, .. } => Some(bearing.viscosity_pa_s),
+            BearingDef::Plain { bearing, .. } => Some(bearing.viscosity_pa_s),
+            BearingDef::TiltingPad { bearing, .. } => Some(bearing.viscosity_pa_s),
+            BearingDef::Seal { seal, .. } => Some(seal.viscosity_pa_s),
+            BearingDef::Sfd { damper, .. } => Some(damper.viscosity_pa_s),
+            BearingDef::Labyrinth { .. }
+            | BearingDef::Rolling { .. }
+            | BearingDef::Magnetic { .. } => None,
+        }
+    }
+
+    /// Warnings about the definition as a whole (not about one speed): `short_seal_length`
+    /// (Childs' short-seal forms for a seal with L/D above 0.25).
+    pub fn definition_warnings(&self) -> Vec<rotorlab_core::Warning> {
+        let mut out = Vec::new();
+        if let BearingDef::Seal { seal, .. } = self {
+            let ld = seal.length_m / (2.0 * seal.radius_m);
+            if seal.model == crate::seal::SealModel::Short && ld > 0.25 {
+                out.push(rotorlab_core::Warning::new(
+                    "short_seal_length",
+                    format!(
+                        "L/D = {ld:.2}: Childs' short-seal forms are derived for short seals (L/D up to about 0.25); model = \"finite\" integrates the full length"
+                    ),
+                ));
+            }
+        }
+        out
+    }
+
+    /// Add to `p.warnings` what is doubtful at this point: `laminar_doubtful` (a laminar
+    /// film above the Taylor-vortex limit), `singular_stiffness`, `seal_frequency_dependent`
+    /// (the constants miss more than 2 % of the impedance over whirl −2Ω…2Ω),
+    /// `labyrinth_choked`, `labyrinth_sonic_tooth`. (Seals add `seal_laminar` themselves.)
+    fn point_warnings(&self, p: &mut OperatingPoint) -> Result<(), BearingError> {
+        use rotorlab_core::Warning;
+        let rpm = p.speed_rpm;
+        let at = if p.whirl_hz.is_some() {
+            format!("at whirl {} Hz", crate::num(p.whirl_hz.unwrap_or(0.0)))
+        } else {
+            format!("at {} rpm", crate::num(rpm))
+        };
+        if let (true, Some(re), Some(limit)) = (self.laminar(), p.reynolds_number, p.reynolds_limit)
+            && re > limit
+        {
+            p.warnings.push(Warning::new(
+                "laminar_doubtful",
+                format!(
+                    "film Reynolds number {re:.0} exceeds the Taylor-vortex limit {limit:.0} {at}: the laminar theory used is doubtful (turbulence = \"ng-pan\" corrects plain and tilting-pad bearings)"
+                ),
+            ));
+        }
+        // a direction without stiffness (tilting pads loaded on a pad with zero preload: the
+        // unloaded pads carry nothing and the loaded one resists only along its pivot line; a
+        // lightly loaded rolling bearing with clearance) leaves the position there undetermined
+        let k = p.k;
+        let n2: f64 = k.iter().flatten().map(|v| v * v).sum();
+        if n2 > 0.0 && (k[0][0] * k[1][1] - k[0][1] * k[1][0]).abs() <= 1e-6 * n2 {
+            p.warnings.push(Warning::new(
+                "singular_stiffness",
+                format!(
+                    "the stiffness matrix is singular {at}: one direction has (almost) no stiffness, so the shaft's position along it is not fixed by the bearing (tilting pads: zero preload with unloaded pads, add preload or load between pads; rolling bearings: a light load on an internal clearance loads one element); a rotor model gets no support stiffness there"
+                ),
+            ));
+        }
+        if let Some(res) = p.impedance_fit_residual.filter(|r| *r > SEAL_FIT_WARNING) {
+            p.warnings.push(Warning::new(
+                "seal_frequency_dependent",
+                format!(
+                    "the seal's impedance departs from K + iwC - w^2 M by up to {:.1} % of its size over backward and forward whirl -2..2x speed {at}: use the impedance at the whirl frequency (--whirl, or `whirl` in a rotor model) for stability",
+                    100.0 * res
+                ),
+            ));
+        }
+        if let BearingDef::Labyrinth { seal, .. } = self {
+            // a gas labyrinth: say when the last tooth is choked (Fliegner's formula, which is
+            // not continuous with Neumann's) and when an upstream tooth would be sonic (not
+            // modelled)
+            let flow = seal.flow(p.speed_rad_s)?;
+            if flow.choked {
+                p.warnings.push(Warning::new(
+                    "labyrinth_choked",
+                    format!(
+                        "the last tooth is choked {at} (exit/last-cavity pressure ratio below {:.4}): the leakage is Fliegner's and no longer depends on the exit pressure; near the onset it is about 1.5 % below Neumann's",
+                        seal.critical_ratio()
+                    ),
+                ));
+            }
+            if !flow.subcritical_teeth.is_empty() {
+                p.warnings.push(Warning::new(
+                    "labyrinth_sonic_tooth",
+                    format!(
+                        "teeth {:?} have a pressure ratio below the critical {:.4} {at}: they would be sonic, which the model (choking checked at the last tooth only) does not represent; the leakage and coefficients are doubtful",
+                        flow.subcritical_teeth,
+                        seal.critical_ratio()
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Operating points at `speeds` (rad/s; the whirl frequencies of a damper) under
-    /// `load_n` (N) acting along `frame` (ignored by dampers).
+    /// `load_n` (N) acting along `frame` (ignored by dampers), each with its warnings
+    /// ([`OperatingPoint::warnings`]).
     pub fn operating_points(
+        &self,
+        speeds: &[f64],
+        load_n: Option<f64>,
+        frame: &LoadFrame,
+    ) -> Result<Vec<OperatingPoint>, BearingError> {
+        let mut pts = self.points(speeds, load_n, frame)?;
+        for p in &mut pts {
+            self.point_warnings(p)?;
+        }
+        Ok(pts)
+    }
+
+    fn points(
         &self,
         speeds: &[f64],
         load_n: Option<f64>,
@@ -330,6 +481,10 @@ impl BearingDef {
         }
     }
 }
+
+/// The impedance fit residual above which a seal's constants are reported as frequency
+/// dependent (warning `seal_frequency_dependent`).
+pub const SEAL_FIT_WARNING: f64 = 0.02;
 
 /// The operating points at `speeds` (rad/s), in parallel for the numerical calculators
 /// (each speed is independent).
@@ -458,7 +613,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
     let viscosity = match (&raw.viscosity, &raw.oil, &raw.temperature) {
         (Some(v), None, None) => si(v, Quantity::Viscosity, "viscosity")?,
         (None, Some(o), Some(t)) => {
-            let oil = match o {
+            let oil = match RawOil::read(o, file)? {
                 RawOil::Grade(g) => {
                     let digits: String = g
                         .to_ascii_uppercase()
@@ -474,10 +629,10 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
                     })?;
                     crate::oil::Oil::iso_vg(grade, density)
                 }
-                RawOil::Data { nu40, nu100 } => crate::oil::Oil::new(
+                RawOil::Data(RawOilData { nu40, nu100 }) => crate::oil::Oil::new(
                     "data-sheet oil",
-                    si(nu40, Quantity::KinematicViscosity, "oil.viscosity_40C")?,
-                    si(nu100, Quantity::KinematicViscosity, "oil.viscosity_100C")?,
+                    si(&nu40, Quantity::KinematicViscosity, "oil.viscosity_40C")?,
+                    si(&nu100, Quantity::KinematicViscosity, "oil.viscosity_100C")?,
                     density,
                 ),
             }
@@ -751,6 +906,16 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
                             "a tilting-pad bearing needs at least one pad",
                         ));
                     }
+                    // before the pads are made
+                    if n > crate::tilting::MAX_PADS {
+                        return Err(BearingError::invalid(
+                            format!("{file}: pads"),
+                            format!(
+                                "{n} pads: at most {} (each pad needs cells of its own on the grid)",
+                                crate::tilting::MAX_PADS
+                            ),
+                        ));
+                    }
                     let arc = match &raw.arc {
                         Some(v) => si(v, Quantity::Angle, "arc")?,
                         None => {
@@ -881,7 +1046,7 @@ pub fn parse(text: &str, file: &str) -> Result<BearingDef, BearingError> {
         other => Err(BearingError::invalid(
             format!("{file}: type"),
             format!(
-                "unknown bearing type '{other}'; this version has \"plain\" (finite-length journal bearing, Reynolds solver, optional grooves and lobes), \"short\" and \"long\" (plain journal, short- and long-bearing theory), \"tilting-pad\", \"sfd\" (squeeze-film damper), \"seal\" (liquid annular seal), \"ball\", \"roller\" (rolling-element bearings) and \"magnetic\" (active magnetic bearing)"
+                "unknown bearing type '{other}'; this version has \"plain\" (finite-length journal bearing, Reynolds solver, optional grooves and lobes), \"short\" and \"long\" (plain journal, short- and long-bearing theory), \"tilting-pad\", \"sfd\" (squeeze-film damper), \"seal\" (liquid annular seal), \"labyrinth\" (gas labyrinth seal), \"ball\", \"roller\" (rolling-element bearings) and \"magnetic\" (active magnetic bearing)"
             ),
         )),
     }

@@ -723,9 +723,10 @@ impl LabyrinthSeal {
         })
     }
 
-    /// How far the synchronous constants are from the exact impedance over the whirl
-    /// frequencies 0 … 2Ω ([`crate::seal::FIT_POINTS`] points): max |H(ω) − H_sync(ω)| / max |H|
-    /// with `H_sync(ω) = (K + cω) + i(−k + Cω)` (`None` at Ω = 0). Gas labyrinths are strongly
+    /// How far the synchronous constants are from the exact impedance over backward and
+    /// forward whirl −2Ω … 2Ω (2 [`crate::seal::FIT_POINTS`] − 1 points, the range of the
+    /// liquid seal's fit): max |H(ω) − H_sync(ω)| / max |H| with
+    /// `H_sync(ω) = (K + cω) + i(−k + Cω)` (`None` at Ω = 0). Gas labyrinths are strongly
     /// frequency dependent: this says how much.
     pub fn synchronous_residual(
         &self,
@@ -735,9 +736,9 @@ impl LabyrinthSeal {
         if om == 0.0 {
             return Ok(None);
         }
-        let n = crate::seal::FIT_POINTS;
+        let n = 2 * crate::seal::FIT_POINTS - 1;
         let ws: Vec<f64> = (0..n)
-            .map(|k| 2.0 * om * k as f64 / (n - 1) as f64)
+            .map(|k| 2.0 * om * (2.0 * k as f64 / (n - 1) as f64 - 1.0))
             .collect();
         let hs = self.impedances(co.speed_rad_s, &ws)?;
         let (mut hmax, mut dmax) = (0.0f64, 0.0f64);
@@ -762,8 +763,8 @@ impl LabyrinthSeal {
         let [k, c] = co.matrices();
         let rho_in = self.inlet_pressure_pa / self.rt();
         Ok(OperatingPoint {
-            eccentricity_ratio: 0.0,
-            min_film_m: self.clearance_m,
+            eccentricity_ratio: Some(0.0),
+            min_film_m: Some(self.clearance_m),
             max_pressure_pa: Some(self.inlet_pressure_pa),
             flow_m3_s: Some(co.flow.leakage_kg_s / rho_in),
             leakage_kg_s: Some(co.flow.leakage_kg_s),
@@ -923,17 +924,40 @@ struct RawLabyrinth {
     exit_pressure: Value,
     inlet_temperature: Value,
     inlet_swirl: Option<f64>,
-    gas: RawGas,
+    /// `"air"` or a table ([`RawGasData`]); read by hand so that an unknown key is named
+    gas: toml::Value,
     friction: Option<RawWallFriction>,
     carry_over: Option<f64>,
 }
 
 /// `gas = "air"` or `gas = { gas_constant | molar_mass, gamma, viscosity | sutherland }`.
-#[derive(Debug, Deserialize)]
-#[serde(untagged)]
 enum RawGas {
     Name(String),
     Data(RawGasData),
+}
+
+impl RawGas {
+    /// Read `gas` (a name or a table); errors name the unknown or missing key.
+    fn read(v: &toml::Value, file: &str) -> Result<Self, BearingError> {
+        match v {
+            toml::Value::String(s) => Ok(RawGas::Name(s.clone())),
+            toml::Value::Table(t) => crate::file::from_table::<RawGasData>(t, file)
+                .map(RawGas::Data)
+                .map_err(|e| match e {
+                    BearingError::File { file, message } => BearingError::File {
+                        file,
+                        message: format!("gas: {message}"),
+                    },
+                    e => e,
+                }),
+            other => Err(BearingError::invalid(
+                format!("{file}: gas"),
+                format!(
+                    "{other} is neither a gas name (gas = \"air\") nor its parameters (gas = {{ gas_constant = 287.05, gamma = 1.4, viscosity = \"1.8e-5 Pa*s\" }})"
+                ),
+            )),
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -968,6 +992,28 @@ struct RawWallFriction {
 struct RawLaw {
     n: Option<f64>,
     m: Option<f64>,
+}
+
+/// A temperature of a definition file in K, refused at or below absolute zero in the user's
+/// own units ("-300 degC (-26.85 K) is at or below absolute zero"); `field` names errors.
+pub(crate) fn absolute_temperature(v: &Value, field: &str) -> Result<f64, BearingError> {
+    let t = v
+        .si(Quantity::Temperature, field)
+        .map_err(|e| BearingError::invalid(field, e.to_string()))?;
+    if !(t.is_finite() && t > 0.0) {
+        let given = match v {
+            Value::Text(s) => s.trim().to_string(),
+            Value::Number(x) => format!("{x}"),
+        };
+        return Err(BearingError::invalid(
+            field,
+            format!(
+                "{given} ({} K) is at or below absolute zero: give a temperature above 0 K (-273.15 degC)",
+                crate::round_significant(t, 6)
+            ),
+        ));
+    }
+    Ok(t)
 }
 
 /// Parse a labyrinth definition (`type = "labyrinth"`) from a TOML table; `file` names
@@ -1026,7 +1072,7 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<LabyrinthSeal, BearingEr
             ));
         }
     };
-    let gas = match &raw.gas {
+    let gas = match &RawGas::read(&raw.gas, file)? {
         RawGas::Name(n) => match n.to_ascii_lowercase().as_str() {
             "air" => Gas::AIR,
             _ => {
@@ -1067,10 +1113,9 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<LabyrinthSeal, BearingEr
                         Quantity::Viscosity,
                         "gas.sutherland.viscosity",
                     )?,
-                    temperature_k: si(
+                    temperature_k: absolute_temperature(
                         &s.temperature,
-                        Quantity::Temperature,
-                        "gas.sutherland.temperature",
+                        &field("gas.sutherland.temperature"),
                     )?,
                     constant_k: si(
                         &s.constant,
@@ -1124,10 +1169,9 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<LabyrinthSeal, BearingEr
         teeth_on,
         inlet_pressure_pa: si(&raw.inlet_pressure, Quantity::Pressure, "inlet_pressure")?,
         exit_pressure_pa: si(&raw.exit_pressure, Quantity::Pressure, "exit_pressure")?,
-        inlet_temperature_k: si(
+        inlet_temperature_k: absolute_temperature(
             &raw.inlet_temperature,
-            Quantity::Temperature,
-            "inlet_temperature",
+            &field("inlet_temperature"),
         )?,
         inlet_swirl: raw.inlet_swirl.unwrap_or(0.0),
         gas,

@@ -31,6 +31,7 @@ pub mod sfd;
 pub mod short;
 pub mod tilting;
 
+use rotorlab_core::Warning;
 use rotorlab_core::coeff::{CoefficientTable, Coefficients};
 use rotorlab_core::interp::{Extrapolation, Method};
 use serde::Serialize;
@@ -86,6 +87,35 @@ pub fn with_article(noun: &str) -> String {
     format!("{} {noun}", if an { "an" } else { "a" })
 }
 
+/// A speed in rpm computed from rad/s, rounded to 12 significant digits: a point of an rpm
+/// range (`1000rpm..6000rpm:11`, held in rad/s) prints as 1000, not 999.9999999999999.
+pub fn clean_rpm(rpm: f64) -> f64 {
+    round_significant(rpm, 12)
+}
+
+/// `x` rounded to `digits` significant digits (non-finite and zero values unchanged).
+pub fn round_significant(x: f64, digits: usize) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    format!("{:.*e}", digits.max(1) - 1, x).parse().unwrap_or(x)
+}
+
+/// A number for a message: 6 significant digits, trailing zeros dropped, plain between 1e-3
+/// and 1e6, else in exponent form (-1e-5, 0.00794004, 2.08e11).
+pub fn num(x: f64) -> String {
+    if !x.is_finite() {
+        return x.to_string();
+    }
+    let r = round_significant(x, 6);
+    let a = r.abs();
+    if r == 0.0 || (1e-3..1e6).contains(&a) {
+        r.to_string()
+    } else {
+        format!("{r:e}")
+    }
+}
+
 /// The SI unit in which a definition file's field is held, for error messages.
 fn si_unit(field: &str) -> &'static str {
     let last = field.rsplit('.').next().unwrap_or(field);
@@ -121,7 +151,7 @@ pub(crate) fn check_positive(fields: &[(f64, &str)]) -> Result<(), BearingError>
         if !(v.is_finite() && v > 0.0) {
             return Err(BearingError::invalid(
                 name,
-                format!("{v}{} must be a finite number > 0", si_unit(name)),
+                format!("{}{} must be a finite number > 0", num(v), si_unit(name)),
             ));
         }
     }
@@ -133,7 +163,11 @@ pub(crate) fn check_clearance(clearance_m: f64, radius_m: f64) -> Result<(), Bea
     if clearance_m >= radius_m {
         return Err(BearingError::invalid(
             "clearance",
-            format!("{clearance_m} m must be much smaller than the radius {radius_m} m"),
+            format!(
+                "{} m must be much smaller than the radius {} m",
+                num(clearance_m),
+                num(radius_m)
+            ),
         ));
     }
     Ok(())
@@ -261,14 +295,17 @@ pub struct OperatingPoint {
     pub whirl_hz: Option<f64>,
     /// load, N (`null` for a damper)
     pub load_n: Option<f64>,
-    /// eccentricity ratio e/c (for a damper: the orbit radius over the clearance)
-    pub eccentricity_ratio: f64,
+    /// eccentricity ratio e/c (for a damper: the orbit radius over the clearance; 0 for the
+    /// centred seals; `None`, JSON `null`, where it does not apply: rolling-element and
+    /// magnetic bearings)
+    pub eccentricity_ratio: Option<f64>,
     /// attitude angle between the load line and the line of centres, deg (`null` for a damper)
     pub attitude_angle_deg: Option<f64>,
     /// Sommerfeld number S = μ N L D / W (R/c)², N in rev/s (`null` for a damper)
     pub sommerfeld: Option<f64>,
-    /// minimum film thickness c(1 − ε), m
-    pub min_film_m: f64,
+    /// minimum film thickness c(1 − ε), m (the clearance of a centred seal; `None`, JSON
+    /// `null`, where there is no film: rolling-element and magnetic bearings)
+    pub min_film_m: Option<f64>,
     /// peak film pressure, Pa
     pub max_pressure_pa: Option<f64>,
     /// side leakage through both ends, m³/s (the flow the supply must make up)
@@ -310,9 +347,9 @@ pub struct OperatingPoint {
     /// and `C` are reduced at the synchronous frequency (absent otherwise)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub pad_coefficients: Option<tilting::PadCoefficients>,
-    /// seals: max |H − H_fit| / max |H| of the fitted K + iωC − ω²M over whirl 0…2Ω (gas
-    /// labyrinths: of their synchronous K + iωC; absent otherwise): how much of the
-    /// impedance's frequency dependence the constants miss
+    /// seals: max |H − H_fit| / max |H| of the fitted K + iωC − ω²M over backward and
+    /// forward whirl −2Ω…2Ω (gas labyrinths: of their synchronous K + iωC; absent
+    /// otherwise): how much of the impedance's frequency dependence the constants miss
     #[serde(skip_serializing_if = "Option::is_none")]
     pub impedance_fit_residual: Option<f64>,
     /// gas labyrinth seals: the mass leakage, kg/s (absent otherwise)
@@ -325,6 +362,9 @@ pub struct OperatingPoint {
     /// gas labyrinth seals: whether the last tooth is choked (absent otherwise)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub choked: Option<bool>,
+    /// what is numerically or physically doubtful at this point (`{code, message}`;
+    /// docs/bearings.md lists the codes), empty when nothing is
+    pub warnings: Vec<Warning>,
 }
 
 impl OperatingPoint {
@@ -333,14 +373,14 @@ impl OperatingPoint {
     /// (`OperatingPoint { k, c, ..OperatingPoint::at_speed(omega) }`).
     pub fn at_speed(omega: f64) -> Self {
         OperatingPoint {
-            speed_rpm: omega * 30.0 / std::f64::consts::PI,
+            speed_rpm: clean_rpm(omega * 30.0 / std::f64::consts::PI),
             speed_rad_s: omega,
             whirl_hz: None,
             load_n: None,
-            eccentricity_ratio: 0.0,
+            eccentricity_ratio: None,
             attitude_angle_deg: None,
             sommerfeld: None,
-            min_film_m: 0.0,
+            min_film_m: None,
             max_pressure_pa: None,
             flow_m3_s: None,
             friction_torque_n_m: None,
@@ -360,6 +400,7 @@ impl OperatingPoint {
             leakage_kg_s: None,
             cavity_pressures_pa: None,
             choked: None,
+            warnings: Vec::new(),
         }
     }
 

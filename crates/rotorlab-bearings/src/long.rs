@@ -116,13 +116,19 @@ impl LongBearing {
             let f = Self::wedge_force(e);
             f[0].hypot(f[1])
         };
-        let (mut lo, mut hi) = (1e-9, 0.999_999);
+        // the same limit as the short and finite-length bearings: beyond ε = 0.995 the film is
+        // thinner than 0.5 % of the clearance
+        let e_max = crate::short::MAX_ECCENTRICITY;
+        let (mut lo, mut hi) = (1e-9, e_max);
         if mag(hi) < wd {
             return Err(BearingError::NoEquilibrium {
                 speed_rpm: omega * 30.0 / PI,
                 load_n,
-                eccentricity: hi,
-                detail: "the long-bearing film cannot carry the load".into(),
+                eccentricity: e_max,
+                detail: format!(
+                    "the long-bearing film reaches eccentricity ratio {e_max} (minimum film {:.3e} m) before it carries the load",
+                    c * (1.0 - e_max)
+                ),
             });
         }
         for _ in 0..200 {
@@ -188,10 +194,10 @@ impl LongBearing {
         };
         Ok(OperatingPoint {
             load_n: Some(load_n),
-            eccentricity_ratio: e,
+            eccentricity_ratio: Some(e),
             attitude_angle_deg: Some(phi.to_degrees()),
             sommerfeld: Some(mu * omega / (2.0 * PI) * l * 2.0 * r / load_n * (r / c).powi(2)),
-            min_film_m: c * (1.0 - e),
+            min_film_m: Some(c * (1.0 - e)),
             max_pressure_pa: Some(pmax),
             flow_m3_s: Some(0.0),
             friction_torque_n_m: Some(torque),

@@ -397,15 +397,13 @@ impl MagneticBearing {
 
     /// The coefficients evaluated synchronously (whirl frequency = rotor speed `omega`, rad/s) as
     /// an operating point for a rotor table; refuses a controller that cannot levitate.
-    /// [`FREQUENCY_NOTE`]: only right for the unbalance response. `min_film_m` carries the
-    /// nominal air gap g₀ (the rotor is centred); the film fields are `None`.
+    /// [`FREQUENCY_NOTE`]: only right for the unbalance response. There is no film: the
+    /// eccentricity, the film and the other journal fields are `None` (JSON `null`).
     pub fn operating_point(&self, omega: f64) -> Result<OperatingPoint, BearingError> {
         self.check_levitation()?;
         let c = self.coefficients_at(omega)?;
         let (k, d) = (c.stiffness_n_m, c.damping_n_s_m);
         Ok(OperatingPoint {
-            eccentricity_ratio: 0.0,
-            min_film_m: self.air_gap_m,
             k: [[k, 0.0], [0.0, k]],
             c: [[d, 0.0], [0.0, d]],
             ..OperatingPoint::at_speed(omega)

@@ -189,7 +189,41 @@ impl std::fmt::Debug for Film {
     }
 }
 
+/// Most cells round the circumference of a film grid (0.25° cells).
+pub const MAX_GRID_THETA: usize = 1440;
+/// Most cells over half the length of a film grid.
+pub const MAX_GRID_Z: usize = 240;
+/// Most cells of a plain bearing's grid (`n_theta × n_z`): one operating point (equilibrium
+/// and coefficients) on 576 × 96 = 55 296 cells takes about 8 s of CPU, and the time grows
+/// a little faster than the cell count (docs/bearings.md).
+pub const MAX_GRID_CELLS: usize = 60_000;
+
 impl FiniteBearing {
+    /// Check the grid: at least 12 × 2 cells, at most [`MAX_GRID_THETA`] round,
+    /// [`MAX_GRID_Z`] along half the length and `max_cells` in all (checked before anything
+    /// is allocated).
+    pub fn check_grid(&self, max_cells: usize) -> Result<(), BearingError> {
+        let (nt, nz) = (self.n_theta, self.n_z);
+        if nt < 12 || nz < 2 {
+            return Err(BearingError::invalid(
+                "grid",
+                format!(
+                    "{nt} x {nz} cells is too coarse (at least 12 round and 2 along half the length)"
+                ),
+            ));
+        }
+        let cells = (nt as u128) * (nz as u128);
+        if nt > MAX_GRID_THETA || nz > MAX_GRID_Z || cells > max_cells as u128 {
+            return Err(BearingError::invalid(
+                "grid",
+                format!(
+                    "[{nt}, {nz}] ({cells} cells) is too fine: at most {MAX_GRID_THETA} cells round, {MAX_GRID_Z} along half the length and {max_cells} in all, which keeps one operating point within a few seconds (docs/bearings.md gives the grid accuracy)"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Check the inputs.
     pub fn validate(&self) -> Result<(), BearingError> {
         crate::check_positive(&[
@@ -198,15 +232,7 @@ impl FiniteBearing {
             (self.clearance_m, "clearance"),
             (self.viscosity_pa_s, "viscosity"),
         ])?;
-        if self.n_theta < 12 || self.n_z < 2 {
-            return Err(BearingError::invalid(
-                "grid",
-                format!(
-                    "{} x {} cells is too coarse (at least 12 round and 2 along half the length)",
-                    self.n_theta, self.n_z
-                ),
-            ));
-        }
+        self.check_grid(MAX_GRID_CELLS)?;
         if self.cavitation == Cavitation::Jfo && self.grooves.is_empty() {
             return Err(BearingError::invalid(
                 "cavitation",
@@ -254,6 +280,17 @@ impl FiniteBearing {
                 return Err(BearingError::invalid(
                     "lobes.count",
                     format!("{} lobes: a lobed bore has at least 2", l.count),
+                ));
+            }
+            if l.count > self.n_theta / 4 {
+                return Err(BearingError::invalid(
+                    "lobes.count",
+                    format!(
+                        "{} lobes on {} cells round the bearing: each lobe needs at least 4 cells (at most {} lobes; refine the grid)",
+                        l.count,
+                        self.n_theta,
+                        self.n_theta / 4
+                    ),
                 ));
             }
             if !(l.preload.is_finite() && (0.0..1.0).contains(&l.preload)) {
@@ -1069,7 +1106,7 @@ impl FiniteBearing {
         let dir = frame.load_direction;
         let load_angle = dir[1].atan2(dir[0]);
         let layout = self.layout_at(load_angle, omega);
-        let speed_rpm = omega * 30.0 / PI;
+        let speed_rpm = crate::clean_rpm(omega * 30.0 / PI);
         let (pos, film, kd, cd) = self.equilibrium(wd, dir, &layout, speed_rpm, load_n)?;
         // the mass-conserving film has no frozen-boundary perturbation: its coefficients are
         // small-step differences of the full solution (quasi-static content in the cavitated
@@ -1113,11 +1150,11 @@ impl FiniteBearing {
         let point = OperatingPoint {
             speed_rpm,
             load_n: Some(load_n),
-            eccentricity_ratio: e,
+            eccentricity_ratio: Some(e),
             attitude_angle_deg: Some(phi.to_degrees()),
             sommerfeld: Some(mu * n_rev * self.length_m * 2.0 * r / load_n * (r / c).powi(2)),
             // circular bore: c(1 − ε); lobed: the thinnest film on the grid (nodes and faces)
-            min_film_m: if self.lobes.is_none() {
+            min_film_m: Some(if self.lobes.is_none() {
                 c * (1.0 - e)
             } else {
                 let g = self.grid(pos, &layout)?;
@@ -1126,7 +1163,7 @@ impl FiniteBearing {
                     .iter()
                     .chain(&g.hf)
                     .fold(f64::INFINITY, |m, v| m.min(*v))
-            },
+            }),
             max_pressure_pa: Some(pmax),
             // Q = c Ω R² / 2 · (dimensionless flow), T = μ Ω R⁴ / c · (dimensionless torque)
             flow_m3_s: Some(c * omega * r * r / 2.0 * film.end_flow),

@@ -202,14 +202,20 @@ impl RollingBearing {
         if dm <= d {
             return Err(BearingError::invalid(
                 "pitch_diameter",
-                format!("{dm} m must be larger than the element diameter {d} m"),
+                format!(
+                    "{} m must be larger than the element diameter {} m",
+                    crate::num(dm),
+                    crate::num(d)
+                ),
             ));
         }
         if dm * (PI / z as f64).sin() < d {
             return Err(BearingError::invalid(
                 "element_count",
                 format!(
-                    "{z} elements of {d} m do not fit on a pitch circle of {dm} m (at most {})",
+                    "{z} elements of {} m do not fit on a pitch circle of {} m (at most {})",
+                    crate::num(d),
+                    crate::num(dm),
                     (PI / (d / dm).asin()).floor()
                 ),
             ));
@@ -226,7 +232,7 @@ impl RollingBearing {
                 "clearance",
                 format!(
                     "{} m: the diametral clearance must be >= 0 (preload is not modelled)",
-                    self.clearance_m
+                    crate::num(self.clearance_m)
                 ),
             ));
         }
@@ -615,8 +621,6 @@ impl RollingBearing {
     ) -> OperatingPoint {
         OperatingPoint {
             load_n: Some(w),
-            eccentricity_ratio: 0.0,
-            min_film_m: 0.0,
             max_pressure_pa: p_max,
             journal_position_m: u.map(|u| frame.to_rotor(u)),
             k: mat_rotate(k, frame),

@@ -237,8 +237,9 @@ pub struct SealCoefficients {
     pub m_cross: f64,
     /// whirl frequencies of the fit, rad/s (empty for the short model)
     pub fit_whirl_rad_s: Vec<f64>,
-    /// max |H − H_fit| / max |H| over the fitted frequencies (0 for the short model): the part
-    /// of the frequency dependence the constant K, C, M cannot represent
+    /// max |H − H_fit| / max |H| over the fitted frequencies, backward and forward whirl
+    /// −2Ω … 2Ω (0 for the short model): the part of the frequency dependence the constant
+    /// K, C, M cannot represent
     pub fit_residual: f64,
     /// the zeroth-order flow
     pub base: BaseFlow,
@@ -265,8 +266,21 @@ impl SealCoefficients {
     }
 }
 
-/// Number of whirl frequencies of the least-squares fit.
+/// Number of whirl frequencies of the least-squares fit over forward whirl [0, 2Ω] (the fit
+/// covers [−2Ω, 2Ω] with 2 FIT_POINTS − 1).
 pub const FIT_POINTS: usize = 21;
+
+/// The smallest Reynolds number `2c|u|/ν` of the wall friction laws (Hirs', Moody's) for
+/// which the bulk-flow model is used without the warning `seal_laminar`: the laminar–turbulent
+/// transition of pipe and channel flow on the hydraulic diameter (2c for an annulus) is near
+/// Re = 2000–2300 (Reynolds 1883; Moody 1944, whose chart is laminar, 64/Re, below it), and
+/// Blasius' law (n = 0.079, m = −0.25) is a fit to turbulent data for about 4000 < Re < 10⁵.
+pub const MIN_TURBULENT_REYNOLDS: f64 = 2000.0;
+
+/// Most RK4 steps along the seal (finite-length model), given or chosen to resolve the swirl
+/// relaxation: each impedance is one integration, a fit 41 of them, a whirl table per speed
+/// twice its frequencies.
+pub const MAX_AXIAL_STEPS: usize = 100_000;
 
 impl AnnularSeal {
     /// Pressure drop inlet − exit, Pa.
@@ -358,10 +372,13 @@ impl AnnularSeal {
                 ));
             }
         }
-        if self.model == SealModel::Finite && self.axial_steps < 20 {
+        if self.model == SealModel::Finite && !(20..=MAX_AXIAL_STEPS).contains(&self.axial_steps) {
             return Err(BearingError::invalid(
                 "axial_steps",
-                format!("{} must be >= 20", self.axial_steps),
+                format!(
+                    "{} must be between 20 and {MAX_AXIAL_STEPS}",
+                    self.axial_steps
+                ),
             ));
         }
         Ok(())
@@ -378,7 +395,9 @@ impl AnnularSeal {
     }
 
     /// RK4 steps at axial velocity `w`: at least `axial_steps`, and enough that the swirl
-    /// relaxation (rate ≈ 2(a_s + a_r)/(ρcW) per m) takes no more than 0.25 per step.
+    /// relaxation (rate ≈ 2(a_s + a_r)/(ρcW) per m) takes no more than 0.25 per step, at most
+    /// [`MAX_AXIAL_STEPS`] (reached only by a very slow, laminar leakage: warning
+    /// `seal_laminar`).
     fn steps(&self, omega: f64, w: f64) -> usize {
         let rw = self.radius_m * omega;
         let u = self.inlet_swirl * rw;
@@ -387,7 +406,9 @@ impl AnnularSeal {
         let rate = 2.0 * (a_s + a_r) / (self.density_kg_m3 * self.clearance_m * w);
         let need = (rate * self.length_m / 0.25).ceil();
         if need.is_finite() {
-            self.axial_steps.max(20).max(need.min(1e6) as usize)
+            self.axial_steps
+                .max(20)
+                .max(need.min(MAX_AXIAL_STEPS as f64) as usize)
         } else {
             self.axial_steps.max(20)
         }
@@ -740,13 +761,17 @@ impl AnnularSeal {
         Ok(self.impedances(omega, &[whirl])?[0])
     }
 
-    /// The whirl frequencies of the fit: [0, 2Ω] with [`FIT_POINTS`] points; at Ω = 0
-    /// (no preferred direction) the symmetric range [−2W/L, 2W/L] (W/L the inverse transit time).
+    /// The whirl frequencies of the fit: backward and forward whirl up to twice the speed,
+    /// [−2Ω, 2Ω] with 2 [`FIT_POINTS`] − 1 points (the forward half [0, 2Ω] has
+    /// [`FIT_POINTS`]): a rotor model uses the constants for its backward modes too; at Ω = 0
+    /// (no preferred direction) the symmetric range [−2W/L, 2W/L] (W/L the inverse transit
+    /// time) with [`FIT_POINTS`] points.
     pub fn fit_frequencies(omega: f64, base: &BaseFlow, length_m: f64) -> Vec<f64> {
         let n = FIT_POINTS;
         if omega > 0.0 {
-            (0..n)
-                .map(|k| 2.0 * omega * k as f64 / (n - 1) as f64)
+            let m = 2 * n - 1;
+            (0..m)
+                .map(|k| 2.0 * omega * (2.0 * k as f64 / (m - 1) as f64 - 1.0))
                 .collect()
         } else {
             let wt = 2.0 * base.axial_velocity_m_s / length_m;
@@ -862,6 +887,20 @@ impl AnnularSeal {
     pub fn operating_point(&self, omega: f64) -> Result<OperatingPoint, BearingError> {
         let co = self.coefficients(omega)?;
         let [k, c, m] = co.matrices();
+        let mut warnings = Vec::new();
+        let re_wall = self.min_wall_reynolds(omega, &co.base);
+        if re_wall < MIN_TURBULENT_REYNOLDS {
+            warnings.push(rotorlab_core::Warning::new(
+                "seal_laminar",
+                format!(
+                    "the seal flow is not turbulent at {} rpm: axial Reynolds number 2cW/nu = {}, circumferential 2cR*Omega/nu = {}, the smallest of the friction law (2c|u|/nu relative to a wall) {} < {MIN_TURBULENT_REYNOLDS}; the Hirs/Moody bulk-flow model is for turbulent flow, so the leakage and coefficients are doubtful (docs/seals.md)",
+                    crate::num(crate::clean_rpm(omega * 30.0 / PI)),
+                    crate::num(co.base.reynolds_axial),
+                    crate::num(co.base.reynolds_circumferential),
+                    crate::num(re_wall)
+                ),
+            ));
+        }
         let (re, limit) = crate::film_reynolds(
             self.density_kg_m3,
             omega,
@@ -870,8 +909,8 @@ impl AnnularSeal {
             self.viscosity_pa_s,
         );
         Ok(OperatingPoint {
-            eccentricity_ratio: 0.0,
-            min_film_m: self.clearance_m,
+            eccentricity_ratio: Some(0.0),
+            min_film_m: Some(self.clearance_m),
             max_pressure_pa: Some(self.inlet_pressure_pa),
             flow_m3_s: Some(co.base.flow_m3_s),
             friction_torque_n_m: Some(co.base.friction_torque_n_m),
@@ -882,8 +921,25 @@ impl AnnularSeal {
             c,
             m,
             impedance_fit_residual: Some(co.fit_residual),
+            warnings,
             ..OperatingPoint::at_speed(omega)
         })
+    }
+
+    /// The smallest Reynolds number `2c|u|/ν` of the wall friction, `u` the bulk velocity
+    /// relative to the rotor or the stator (axial W and the circumferential velocity), at the
+    /// inlet and the exit of the zeroth-order flow `base` at speed `omega` (rad/s).
+    pub fn min_wall_reynolds(&self, omega: f64, base: &BaseFlow) -> f64 {
+        let rw = self.radius_m * omega;
+        let w = base.axial_velocity_m_s;
+        let ends = [
+            base.swirl.first().copied().unwrap_or(self.inlet_swirl),
+            base.exit_swirl,
+        ];
+        ends.iter()
+            .flat_map(|u| [u * rw, u * rw - rw])
+            .map(|v| 2.0 * self.clearance_m * w.hypot(v) / self.nu())
+            .fold(f64::INFINITY, f64::min)
     }
 }
 

@@ -131,8 +131,8 @@ impl SqueezeFilmDamper {
     pub fn operating_point(&self, omega: f64) -> Result<crate::OperatingPoint, BearingError> {
         let (cc, kk) = self.coefficients(omega)?;
         Ok(crate::OperatingPoint {
-            eccentricity_ratio: self.eccentricity_ratio,
-            min_film_m: self.clearance_m * (1.0 - self.eccentricity_ratio),
+            eccentricity_ratio: Some(self.eccentricity_ratio),
+            min_film_m: Some(self.clearance_m * (1.0 - self.eccentricity_ratio)),
             k: [[kk, 0.0], [0.0, kk]],
             c: [[cc, 0.0], [0.0, cc]],
             whirl_hz: Some(omega / (2.0 * std::f64::consts::PI)),

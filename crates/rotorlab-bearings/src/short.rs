@@ -184,12 +184,12 @@ impl ShortBearing {
             + 0.5 * c * e * w * phi.sin();
         OperatingPoint {
             load_n: Some(w),
-            eccentricity_ratio: e,
+            eccentricity_ratio: Some(e),
             attitude_angle_deg: Some(phi.to_degrees()),
             sommerfeld: Some(
                 self.viscosity_pa_s * n_rev * self.length_m * d / w * (self.radius_m / c).powi(2),
             ),
-            min_film_m: c * (1.0 - e),
+            min_film_m: Some(c * (1.0 - e)),
             max_pressure_pa: Some(self.max_pressure(e, omega)),
             // side flow of the half film: ε c Ω R L (both ends)
             flow_m3_s: Some(e * c * omega * self.radius_m * self.length_m),

@@ -197,6 +197,47 @@ pub struct PadCoefficients {
 /// tilt-condensed stiffness (dimensionless).
 type PadSet = (Vec<PadSolution>, [f64; 2], [[f64; 2]; 2]);
 
+/// Most pad film solves of one operating point (journal equilibrium with every pad in moment
+/// equilibrium). A converging point needs a few hundred (about 520 for four pads); pads that
+/// cannot carry load (a pivot near the leading edge) would otherwise keep the damped Newton
+/// iteration, its line search and every pad's tilt search busy for minutes.
+pub const MAX_FILM_SOLVES: usize = 5_000;
+
+/// Most pads of a tilting-pad bearing.
+pub const MAX_PADS: usize = 32;
+
+/// Most cells of a tilting-pad bearing's grid (round the full circumference × half the
+/// length): every pad film is solved many times per operating point (its tilt search inside
+/// the journal's Newton iteration), so 360 × 20 takes about 2 s of CPU and 720 × 40 about 15 s
+/// (docs/bearings.md).
+pub const MAX_PAD_GRID_CELLS: usize = 15_000;
+
+/// The count of pad film solves of one operating point, against [`MAX_FILM_SOLVES`].
+struct Budget(std::cell::Cell<usize>);
+
+impl Budget {
+    fn new() -> Self {
+        Budget(std::cell::Cell::new(0))
+    }
+
+    /// Count one film solve; an error once the budget is spent.
+    fn spend(&self) -> Result<(), BearingError> {
+        let n = self.0.get() + 1;
+        self.0.set(n);
+        if n > MAX_FILM_SOLVES {
+            return Err(BearingError::invalid(
+                "pads",
+                format!("gave up after {MAX_FILM_SOLVES} pad film solves"),
+            ));
+        }
+        Ok(())
+    }
+
+    fn spent(&self) -> bool {
+        self.0.get() >= MAX_FILM_SOLVES
+    }
+}
+
 /// One pad solved at a journal position: its tilt, pivot deflection, film and generalised
 /// coefficients.
 struct PadSolution {
@@ -220,6 +261,17 @@ impl TiltingPadBearing {
     /// Check the inputs: positive dimensions, pads with arcs in (0, 360°), offsets in
     /// [0, 1], preloads in [0, 1), pads that do not overlap and a grid that resolves them.
     pub fn validate(&self) -> Result<(), BearingError> {
+        if self.pads.len() > MAX_PADS {
+            return Err(BearingError::invalid(
+                "pads",
+                format!(
+                    "{} pads: at most {MAX_PADS} (each pad needs cells of its own on the grid)",
+                    self.pads.len()
+                ),
+            ));
+        }
+        // the pads' tighter cap first (the plain bearing's is larger)
+        self.film_model().check_grid(MAX_PAD_GRID_CELLS)?;
         self.film_model().validate()?;
         if !(self.density_kg_m3.is_finite() && self.density_kg_m3 > 0.0) {
             return Err(BearingError::invalid(
@@ -298,8 +350,25 @@ impl TiltingPadBearing {
                 return Err(BearingError::invalid(
                     field("offset"),
                     format!(
-                        "{} must be in [0, 1] (fraction of the arc from the leading edge to the pivot)",
+                        "{} must be in (0, 1) (fraction of the arc from the leading edge to the pivot)",
                         p.offset
+                    ),
+                ));
+            }
+            // a pivot on an edge of a pad of less than 180°: sin φ has one sign over the
+            // whole pad, so any film pressure has a moment about the pivot and the pad tilts
+            // until its film carries nothing
+            if (p.offset == 0.0 || p.offset == 1.0) && p.arc <= PI {
+                return Err(BearingError::invalid(
+                    field("offset"),
+                    format!(
+                        "{} puts the pivot on the pad's {} edge: any film pressure then turns the pad about it, so the pad carries no load; give an offset inside (0, 1), typically 0.5 (centred) to 0.6",
+                        p.offset,
+                        if p.offset == 0.0 {
+                            "leading"
+                        } else {
+                            "trailing"
+                        }
                     ),
                 ));
             }
@@ -476,6 +545,7 @@ impl TiltingPadBearing {
         guess: Option<&PadSolution>,
         re: Option<f64>,
         pivot_dof: bool,
+        budget: &Budget,
     ) -> Result<PadSolution, BearingError> {
         let shapes = self.pad_shapes(fm, k, load_angle, pivot_dof);
         let weight_sum = fm.shape(|_| 1.0);
@@ -495,6 +565,7 @@ impl TiltingPadBearing {
             let mut start = g.film.p.clone();
             for _ in 0..12 {
                 let layout = self.pad_layout(k, load_angle, t, re);
+                budget.spend()?;
                 let Ok(film) = fm.solve(pos, [0.0, 0.0], &layout, Some(&start)) else {
                     break;
                 };
@@ -537,6 +608,10 @@ impl TiltingPadBearing {
         let mut start: Option<Vec<f64>> = guess.map(|g| g.film.p.clone());
         let mut centre = |tilt: f64| -> rotorlab_core::error::Result<f64> {
             let layout = self.pad_layout(k, load_angle, tilt, re);
+            if let Err(e) = budget.spend() {
+                *failure.borrow_mut() = Some(e);
+                return Err(rotorlab_core::error::CoreError::invalid("pad", "budget"));
+            }
             match fm.solve(pos, [0.0, 0.0], &layout, start.as_deref()) {
                 Ok(f) => {
                     let total = fm.generalized_force(&f.p, &weight_sum);
@@ -590,6 +665,7 @@ impl TiltingPadBearing {
             .map_err(|_| failure.borrow_mut().take().unwrap_or_else(pad_error))?;
         let tilt = root.x;
         let layout = self.pad_layout(k, load_angle, tilt, re);
+        budget.spend()?;
         let film = fm.solve(pos, [0.0, 0.0], &layout, None)?;
         let (kk, cc) = fm.generalized_coefficients(pos, &layout, &film, &shapes)?;
         Ok(PadSolution {
@@ -621,6 +697,7 @@ impl TiltingPadBearing {
         guess: Option<&PadSolution>,
         re: Option<f64>,
         scale: f64,
+        budget: &Budget,
     ) -> Result<PadSolution, BearingError> {
         let c = self.clearance_m;
         let th = self.pivot(k, load_angle);
@@ -628,7 +705,7 @@ impl TiltingPadBearing {
         let shape_xi = fm.shape(|t| Self::phi(t, th).cos());
         let at = |xi: f64| [pos[0] - xi * n[0], pos[1] - xi * n[1]];
         let mut xi = guess.map_or(0.0, |g| g.xi);
-        let mut s = self.solve_pad(fm, k, load_angle, at(xi), guess, re, true)?;
+        let mut s = self.solve_pad(fm, k, load_angle, at(xi), guess, re, true, budget)?;
         let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
         for _ in 0..60 {
             let q = fm.generalized_force(&s.film.p, &shape_xi);
@@ -662,7 +739,7 @@ impl TiltingPadBearing {
                 next = 0.5 * (lo + hi);
             }
             xi = next;
-            s = self.solve_pad(fm, k, load_angle, at(xi), Some(&s), re, true)?;
+            s = self.solve_pad(fm, k, load_angle, at(xi), Some(&s), re, true, budget)?;
         }
         Err(BearingError::invalid(
             format!("pads[{k}]"),
@@ -672,6 +749,7 @@ impl TiltingPadBearing {
 
     /// All pads at journal position `pos`: the journal force and the pad-condensed
     /// (quasi-static) stiffness; `scale = 6μΩR⁴/c²` makes the pivot springs dimensionless.
+    #[allow(clippy::too_many_arguments)]
     fn solve_pads(
         &self,
         fm: &FiniteBearing,
@@ -680,6 +758,7 @@ impl TiltingPadBearing {
         guess: Option<&[PadSolution]>,
         re: Option<f64>,
         scale: f64,
+        budget: &Budget,
     ) -> Result<PadSet, BearingError> {
         let mut pads = Vec::with_capacity(self.pads.len());
         let (mut f, mut k) = ([0.0; 2], [[0.0; 2]; 2]);
@@ -693,6 +772,7 @@ impl TiltingPadBearing {
                     guess.map(|g| &g[i]),
                     re,
                     scale,
+                    budget,
                 )?;
                 f[0] += s.film.force[0];
                 f[1] += s.film.force[1];
@@ -724,7 +804,16 @@ impl TiltingPadBearing {
             return Ok((pads, f, k));
         }
         for i in 0..self.pads.len() {
-            let s = self.solve_pad(fm, i, load_angle, pos, guess.map(|g| &g[i]), re, false)?;
+            let s = self.solve_pad(
+                fm,
+                i,
+                load_angle,
+                pos,
+                guess.map(|g| &g[i]),
+                re,
+                false,
+                budget,
+            )?;
             f[0] += s.film.force[0];
             f[1] += s.film.force[1];
             let kdd = s.k[2][2];
@@ -800,6 +889,7 @@ impl TiltingPadBearing {
         let speed_rpm = omega * 30.0 / PI;
         let target = [-wd * dir[0], -wd * dir[1]];
         let mut pos = [0.2 * dir[0], 0.2 * dir[1]];
+        let budget = Budget::new();
         let (mut pads, mut f, mut kq) = self.solve_pads(
             &fm,
             load_angle,
@@ -807,12 +897,53 @@ impl TiltingPadBearing {
             None,
             fm.turbulent_reynolds(omega),
             scale,
+            &budget,
         )?;
+        // what the pads carry when the iteration gives up, for the error message
+        let carried = |f: [f64; 2]| {
+            format!(
+                "the pads carry {} N of it at the journal position reached{}",
+                crate::num(f[0].hypot(f[1]) * scale),
+                if self.pads.iter().any(|p| p.offset < 0.3 || p.offset > 0.9) {
+                    " (a pivot near a pad edge lets the pad tilt open)"
+                } else {
+                    ""
+                }
+            )
+        };
         let mut converged = false;
+        let mut history: Vec<f64> = Vec::with_capacity(60);
         for _ in 0..60 {
             let res = [f[0] - target[0], f[1] - target[1]];
-            if res[0].hypot(res[1]) <= 1e-9 * wd {
+            let rn = res[0].hypot(res[1]);
+            if rn <= 1e-9 * wd {
                 converged = true;
+                break;
+            }
+            // a stalled iteration (the residual not halved in 10 steps, or three steps in a
+            // row that the line search could only take by making the residual larger) will
+            // not converge
+            history.push(rn);
+            let k = history.len();
+            let worse = k > 3 && (1..4).all(|j| history[k - j] >= history[k - j - 1]);
+            if worse || (k > 10 && rn > 0.5 * history[k - 11]) {
+                return Err(BearingError::NoEquilibrium {
+                    speed_rpm,
+                    load_n,
+                    eccentricity: pos[0].hypot(pos[1]),
+                    detail: format!(
+                        "Newton's iteration stalls ({}; the residual {} N {})",
+                        carried(f),
+                        crate::num(rn * scale),
+                        if worse {
+                            "grew in the last three steps"
+                        } else {
+                            "fell by less than half in 10 steps"
+                        }
+                    ),
+                });
+            }
+            if budget.spent() {
                 break;
             }
             // the exact Newton step first; if no damped version of it is admissible (a
@@ -830,6 +961,9 @@ impl TiltingPadBearing {
                 let mut step = 1.0;
                 while step >= 1e-6 {
                     let np = [pos[0] + step * d[0], pos[1] + step * d[1]];
+                    if budget.spent() {
+                        break 'directions;
+                    }
                     let trial = self.solve_pads(
                         &fm,
                         load_angle,
@@ -837,6 +971,7 @@ impl TiltingPadBearing {
                         Some(&pads),
                         fm.turbulent_reynolds(omega),
                         scale,
+                        &budget,
                     );
                     if let Ok((tp, tf, tk)) = trial {
                         let tr = [tf[0] - target[0], tf[1] - target[1]];
@@ -852,6 +987,9 @@ impl TiltingPadBearing {
                     step *= 0.5;
                 }
             }
+            if budget.spent() {
+                break;
+            }
             if !moved {
                 return Err(BearingError::NoEquilibrium {
                     speed_rpm,
@@ -866,7 +1004,17 @@ impl TiltingPadBearing {
                 speed_rpm,
                 load_n,
                 eccentricity: pos[0].hypot(pos[1]),
-                detail: "Newton's iteration did not converge in 60 steps".into(),
+                detail: if budget.spent() {
+                    format!(
+                        "gave up after {MAX_FILM_SOLVES} pad film solves ({})",
+                        carried(f)
+                    )
+                } else {
+                    format!(
+                        "Newton's iteration did not converge in 60 steps ({})",
+                        carried(f)
+                    )
+                },
             });
         }
         Ok((fm, pads, pos, load_angle))
@@ -897,6 +1045,7 @@ impl TiltingPadBearing {
             None,
             fm.turbulent_reynolds(omega),
             scale,
+            &Budget::new(),
         )?;
         let force = [f[0] * scale, f[1] * scale];
         let w = force[0].hypot(force[1]);
@@ -1001,12 +1150,12 @@ impl TiltingPadBearing {
         let re = crate::film_reynolds(self.density_kg_m3, omega, r, c, mu);
         Ok(OperatingPoint {
             load_n: Some(load_n),
-            eccentricity_ratio: e,
+            eccentricity_ratio: Some(e),
             attitude_angle_deg: Some(phi.to_degrees()),
             sommerfeld: Some(
                 mu * omega / (2.0 * PI) * self.length_m * 2.0 * r / load_n * (r / c).powi(2),
             ),
-            min_film_m: hmin * c,
+            min_film_m: Some(hmin * c),
             max_pressure_pa: Some(pmax),
             flow_m3_s: Some(c * omega * r * r / 2.0 * flow),
             friction_torque_n_m: Some(mu * omega * r.powi(4) / c * friction),

@@ -52,9 +52,12 @@ fn friswell_p181_short_bearing() {
     let p = b.operating_point(w, omega, &LoadFrame::default()).unwrap();
     let res = &r["results"];
     assert!(
-        four_figures(p.eccentricity_ratio, num(&res["eccentricity_ratio"])),
+        four_figures(
+            p.eccentricity_ratio.unwrap(),
+            num(&res["eccentricity_ratio"])
+        ),
         "{}",
-        p.eccentricity_ratio
+        p.eccentricity_ratio.unwrap()
     );
     let k = &res["stiffness_MN_per_m"];
     let c = &res["damping_kN_s_per_m"];
@@ -75,7 +78,7 @@ fn friswell_p181_short_bearing() {
     // the damping matrix of a plain bearing is symmetric
     assert_eq!(p.c[0][1], p.c[1][0]);
     // minimum film and Sommerfeld number S = μ N L D/W (R/c)²
-    assert!((p.min_film_m - 1e-4 * (1.0 - p.eccentricity_ratio)).abs() < 1e-18);
+    assert!((p.min_film_m.unwrap() - 1e-4 * (1.0 - p.eccentricity_ratio.unwrap())).abs() < 1e-18);
     let s = 0.1 * 25.0 * 0.03 * 0.1 / 525.0 * 500f64.powi(2);
     assert!((p.sommerfeld.unwrap() - s).abs() < 1e-12 * s);
 }

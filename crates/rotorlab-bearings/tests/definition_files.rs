@@ -164,3 +164,56 @@ fn contact_pivots_from_files() {
         .unwrap_err();
     assert!(e.contains("socket_radius"), "{e}");
 }
+
+/// QA (L7): an unknown key inside `oil = { … }` is named (it was an untagged enum's "did
+/// not match any variant"); `viscosity_pa_s()` reports the viscosity computed from the oil
+/// and its temperature (ISO VG 32 at 40 °C: 32 mm²/s × 870 kg/m³); the unknown-type message
+/// lists every type, the labyrinth included; a negative ball-bearing clearance is printed
+/// with sensible digits (was -0.000009999999999999999 m).
+#[test]
+fn messages_name_the_key() {
+    let e = parse(
+        &format!(
+            "{BASE}oil = {{ viscosity_40C = \"46 cSt\", viscosity_100 = \"6.8 cSt\" }}\ntemperature = \"60 degC\"\n"
+        ),
+        "t.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("t.toml: oil: unknown field `viscosity_100`") && e.contains("viscosity_100C"),
+        "{e}"
+    );
+    let d = parse(
+        &format!("{BASE}oil = \"ISO VG 32\"\ntemperature = \"40 degC\"\n"),
+        "t.toml",
+    )
+    .unwrap();
+    assert!((d.viscosity_pa_s().unwrap() / (870.0 * 32e-6) - 1.0).abs() < 1e-12);
+    let e = parse(
+        &format!(
+            "{}viscosity = \"0.02 Pa*s\"\n",
+            BASE.replace("plain", "lab")
+        ),
+        "t.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("\"labyrinth\" (gas labyrinth seal)"), "{e}");
+    let ball = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/bearings/ball_6205.toml"
+    ))
+    .unwrap();
+    let text: String = ball
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("clearance"))
+        .chain(["clearance = \"-10 um\""])
+        .collect::<Vec<_>>()
+        .join("\n");
+    let e = parse(&text, "b.toml").unwrap_err().to_string();
+    assert!(
+        e.contains("clearance: -1e-5 m: the diametral clearance"),
+        "{e}"
+    );
+}

@@ -532,3 +532,35 @@ fn synchronous_constants_and_their_residual() {
         }
     }
 }
+
+/// QA (L7): a misspelt gas key was reported as "data did not match any variant of untagged
+/// enum RawGas", and `inlet_temperature = "-300 degC"` as "-26.850000000000023 K". Now the
+/// unknown key is named (and the keys expected), and the temperature is given in the user's
+/// units with the kelvin value rounded.
+#[test]
+fn messages_name_the_key_and_the_users_units() {
+    use rotorlab_bearings::file::parse;
+    let e = parse(
+        &lab_file(
+            "gas = { gas_constant = 287, gama = 1.4, viscosity = \"1.8e-5 Pa*s\" }\n",
+            &[],
+        ),
+        "lab.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("lab.toml: gas: unknown field `gama`") && e.contains("`gamma`"),
+        "{e}"
+    );
+    let e = parse(
+        &lab_file("inlet_temperature = \"-300 degC\"\n", &[]),
+        "lab.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("inlet_temperature: -300 degC (-26.85 K) is at or below absolute zero"),
+        "{e}"
+    );
+}

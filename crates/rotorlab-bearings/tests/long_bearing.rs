@@ -99,7 +99,7 @@ fn coefficients_by_differences() {
     assert!((cc[0][1] - cc[1][0]).abs() < 1e-9 * cc[1][1].abs());
     println!(
         "long bearing: eps {:.4}, phi {:.2} deg, K {k:?}, C {cc:?}",
-        p.eccentricity_ratio,
+        p.eccentricity_ratio.unwrap(),
         p.attitude_angle_deg.unwrap()
     );
 }
@@ -118,7 +118,7 @@ fn attitude_and_bad_input() {
     let p = b
         .operating_point(40e3, 300.0, &LoadFrame::default())
         .unwrap();
-    let e = p.eccentricity_ratio;
+    let e = p.eccentricity_ratio.unwrap();
     let want = (PI * (1.0 - e * e).sqrt() / (2.0 * e)).atan().to_degrees();
     assert!(
         (p.attitude_angle_deg.unwrap() - want).abs() < 1e-8,
@@ -150,4 +150,40 @@ fn centred_journal_by_hand() {
     assert!(near(c[1][1], PI), "{c:?}");
     assert!(near(k[0][1], PI / 2.0) && near(k[1][0], -PI / 2.0), "{k:?}");
     assert!(near(k[0][0], 0.0) && near(k[1][1], 0.0), "{k:?}");
+}
+
+/// The long bearing stops at the same eccentricity as the short and finite-length ones
+/// (QA: `--load 100MN` gave ε = 0.9994 and a 0.063 µm film): a load 1 % above Gümbel's
+/// capacity at ε = 0.995, `W = (6μΩR³L/c²)·√(F_r² + F_t²)` from the closed forms, is refused
+/// with "no equilibrium" and the eccentricity reached (0.995); 1 % below it is carried at an
+/// eccentricity between 0.99 and 0.995.
+#[test]
+fn eccentricity_limit_as_short_bearing() {
+    let (r, l, c, mu, om) = (0.05, 0.4, 1e-4, 0.02, 300.0);
+    let b = LongBearing {
+        radius_m: r,
+        length_m: l,
+        clearance_m: c,
+        viscosity_pa_s: mu,
+        density_kg_m3: 870.0,
+    };
+    let e = 0.995f64;
+    let fr = -2.0 * e * e / ((2.0 + e * e) * (1.0 - e * e));
+    let ft = PI * e / ((2.0 + e * e) * (1.0 - e * e).sqrt());
+    let capacity = 6.0 * mu * om * r.powi(3) * l / (c * c) * fr.hypot(ft);
+    let err = b
+        .operating_point(1.01 * capacity, om, &LoadFrame::default())
+        .unwrap_err();
+    match &err {
+        BearingError::NoEquilibrium { eccentricity, .. } => {
+            assert_eq!(*eccentricity, rotorlab_bearings::short::MAX_ECCENTRICITY)
+        }
+        e => panic!("{e}"),
+    }
+    assert!(err.to_string().contains("0.995"), "{err}");
+    let p = b
+        .operating_point(0.99 * capacity, om, &LoadFrame::default())
+        .unwrap();
+    let eps = p.eccentricity_ratio.unwrap();
+    assert!(eps > 0.99 && eps < 0.995, "{eps}");
 }

@@ -61,13 +61,13 @@ fn short_bearing_limit() {
             ShortBearing::load_function(0.5) * MU * omega * R * b.length_m.powi(3) / (4.0 * C * C);
         let p = b.operating_point(w, omega, &LoadFrame::default()).unwrap();
         let q = s.operating_point(w, omega, &LoadFrame::default()).unwrap();
-        assert!((q.eccentricity_ratio - 0.5).abs() < 1e-12);
-        let err = (p.eccentricity_ratio - 0.5).abs() / 0.5;
+        assert!((q.eccentricity_ratio.unwrap() - 0.5).abs() < 1e-12);
+        let err = (p.eccentricity_ratio.unwrap() - 0.5).abs() / 0.5;
         let derr = (p.attitude_angle_deg.unwrap() - q.attitude_angle_deg.unwrap()).abs();
         errors.push(err);
         println!(
             "L/D {ld}: eps {:.5}, attitude {:.3} vs {:.3} deg",
-            p.eccentricity_ratio,
+            p.eccentricity_ratio.unwrap(),
             p.attitude_angle_deg.unwrap(),
             q.attitude_angle_deg.unwrap()
         );
@@ -229,7 +229,7 @@ fn table_point(b: &FiniteBearing, s: f64) -> [f64; 10] {
     let k = p.k_dimensionless.unwrap();
     let c = p.c_dimensionless.unwrap();
     [
-        p.eccentricity_ratio,
+        p.eccentricity_ratio.unwrap(),
         p.attitude_angle_deg.unwrap(),
         k[1][1],
         -k[1][0],
@@ -414,7 +414,7 @@ fn full_film_equilibrium_and_symmetry() {
             .operating_point_checked(w, 2.0 * PI * n, &LoadFrame::default())
             .unwrap();
         assert!(diff < 1e-6, "S {s}: perturbation vs differences {diff}");
-        let e = p.eccentricity_ratio;
+        let e = p.eccentricity_ratio.unwrap();
         let phi = p.attitude_angle_deg.unwrap();
         assert!((phi - 90.0).abs() < 1e-6, "S {s}: phi {phi}");
         // load frame (x along the load, y perpendicular): K = [[k11, −k10], [−k01, k00]]
@@ -526,7 +526,7 @@ fn every_geometry_option_reaches_equilibrium() {
                     },
                 )
                 .unwrap_or_else(|e| panic!("{name}, {load} N, {rpm} rpm, {dir:?}: {e}"));
-            assert!(p.eccentricity_ratio.is_finite());
+            assert!(p.eccentricity_ratio.unwrap().is_finite());
             assert!(
                 diff < 2e-3,
                 "{name}, {load} N: perturbation vs differences {diff}"
@@ -572,6 +572,54 @@ fn finite_bearing_bad_input() {
     );
 }
 
+/// Oversized grids are refused before anything is allocated (QA: `grid = [100000, 10000]`
+/// was OOM-killed, `[4000, 400]` ran for more than a minute), naming the field, the value
+/// and the limits; the largest allowed grid (576 × 96, the QA's reference) is accepted;
+/// more lobes than the grid can resolve (4 cells each) are refused.
+#[test]
+fn oversized_grids_are_refused() {
+    use rotorlab_bearings::reynolds::{MAX_GRID_CELLS, MAX_GRID_THETA, MAX_GRID_Z};
+    for (nt, nz) in [
+        (100_000, 10_000),
+        (4000, 400),
+        (1441, 2),
+        (12, 241),
+        (1000, 61),
+    ] {
+        let e = bearing(0.5, nt, nz, Cavitation::Reynolds)
+            .validate()
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("grid")
+                && e.contains(&format!("[{nt}, {nz}] ({} cells)", nt * nz))
+                && e.contains(&MAX_GRID_THETA.to_string())
+                && e.contains(&MAX_GRID_Z.to_string())
+                && e.contains(&MAX_GRID_CELLS.to_string()),
+            "{e}"
+        );
+    }
+    assert!(
+        bearing(0.5, 576, 96, Cavitation::Reynolds)
+            .validate()
+            .is_ok()
+    );
+    let b = FiniteBearing {
+        lobes: Some(Lobes {
+            count: 19,
+            preload: 0.5,
+            offset: 0.5,
+            first: 0.0,
+        }),
+        ..bearing(0.5, 72, 8, Cavitation::Reynolds)
+    };
+    let e = b.validate().unwrap_err().to_string();
+    assert!(
+        e.starts_with("lobes.count") && e.contains("at most 18"),
+        "{e}"
+    );
+}
+
 /// Friction and flow: with a negligible load the torque is Petroff's 2πμΩR³L/c (1e-3); at a
 /// loaded point it equals the Couette integral 2πμΩR³L/(c√(1−ε²)) plus the pressure term
 /// e·W·sin φ/2 (= ½ e × F, by parts) to 1e-3; the side flow tends to the short bearing's
@@ -589,7 +637,7 @@ fn friction_and_side_flow() {
     assert!((p.friction_power_w.unwrap() - petroff * omega).abs() < 1e-3 * petroff * omega);
     let w = 3000.0;
     let p = b.operating_point(w, omega, &LoadFrame::default()).unwrap();
-    let e = p.eccentricity_ratio;
+    let e = p.eccentricity_ratio.unwrap();
     let phi = p.attitude_angle_deg.unwrap().to_radians();
     let want = petroff / (1.0 - e * e).sqrt() + 0.5 * C * e * w * phi.sin();
     let t = p.friction_torque_n_m.unwrap();
@@ -634,7 +682,7 @@ fn lobed_bores() {
     let b = zero
         .operating_point(w, omega, &LoadFrame::default())
         .unwrap();
-    assert!((a.eccentricity_ratio - b.eccentricity_ratio).abs() < 1e-12);
+    assert!((a.eccentricity_ratio.unwrap() - b.eccentricity_ratio.unwrap()).abs() < 1e-12);
     assert!((a.k[1][1] - b.k[1][1]).abs() < 1e-9 * a.k[1][1]);
     let lemon = FiniteBearing {
         lobes: Some(Lobes {
@@ -650,17 +698,17 @@ fn lobed_bores() {
         .unwrap();
     println!(
         "plain: eps {:.4} phi {:.2} kyy {:.4e}; lemon: eps {:.4} phi {:.2} kyy {:.4e} hmin {:.3e}",
-        a.eccentricity_ratio,
+        a.eccentricity_ratio.unwrap(),
         a.attitude_angle_deg.unwrap(),
         a.k[1][1],
-        l.eccentricity_ratio,
+        l.eccentricity_ratio.unwrap(),
         l.attitude_angle_deg.unwrap(),
         l.k[1][1],
-        l.min_film_m
+        l.min_film_m.unwrap()
     );
-    assert!(l.min_film_m < 0.5 * C && l.min_film_m > 0.4 * C);
+    assert!(l.min_film_m.unwrap() < 0.5 * C && l.min_film_m.unwrap() > 0.4 * C);
     assert!(l.k[1][1] > 10.0 * a.k[1][1]);
-    assert!(l.eccentricity_ratio < a.eccentricity_ratio);
+    assert!(l.eccentricity_ratio.unwrap() < a.eccentricity_ratio.unwrap());
     // a preload ≥ 1 or a single lobe is refused
     let bad = FiniteBearing {
         lobes: Some(Lobes {
@@ -700,7 +748,7 @@ fn partial_arc_bearing() {
     let p = arc(0.0)
         .operating_point(w, omega, &LoadFrame::default())
         .unwrap();
-    assert!(p.eccentricity_ratio > a.eccentricity_ratio);
+    assert!(p.eccentricity_ratio.unwrap() > a.eccentricity_ratio.unwrap());
     let e = arc(180.0)
         .operating_point(w, omega, &LoadFrame::default())
         .unwrap_err();
@@ -748,7 +796,7 @@ fn turbulence_correction() {
     let p1 = turb(1e-9)
         .operating_point(w, omega, &LoadFrame::default())
         .unwrap();
-    assert!((p1.eccentricity_ratio - p0.eccentricity_ratio).abs() < 1e-5);
+    assert!((p1.eccentricity_ratio.unwrap() - p0.eccentricity_ratio.unwrap()).abs() < 1e-5);
     assert!((p1.k[1][1] / p0.k[1][1] - 1.0).abs() < 1e-5);
     // ρ for Re = 2000
     let rho = 2000.0 * MU / (omega * R * C);
@@ -758,15 +806,15 @@ fn turbulence_correction() {
     println!(
         "Re {:.0}: eps {:.4} (laminar {:.4}), kyy {:.3e} ({:.3e}), friction {:.1} W ({:.1}); methods {diff:.1e}",
         p2.reynolds_number.unwrap(),
-        p2.eccentricity_ratio,
-        p0.eccentricity_ratio,
+        p2.eccentricity_ratio.unwrap(),
+        p0.eccentricity_ratio.unwrap(),
         p2.k[1][1],
         p0.k[1][1],
         p2.friction_power_w.unwrap(),
         p0.friction_power_w.unwrap()
     );
     assert!(diff < 1e-4, "{diff}");
-    assert!(p2.eccentricity_ratio < p0.eccentricity_ratio);
+    assert!(p2.eccentricity_ratio.unwrap() < p0.eccentricity_ratio.unwrap());
     assert!(p2.friction_power_w.unwrap() > 1.2 * p0.friction_power_w.unwrap());
 }
 
@@ -934,7 +982,7 @@ fn jfo_conserves_mass() {
         assert!(imbalance[0] < 1e-10, "{imbalance:?}");
         assert!(imbalance[1] > 0.1, "{imbalance:?}");
         let (a, b) = (&points[0], &points[1]);
-        assert!((a.eccentricity_ratio - b.eccentricity_ratio).abs() < 2e-3);
+        assert!((a.eccentricity_ratio.unwrap() - b.eccentricity_ratio.unwrap()).abs() < 2e-3);
         assert!((a.attitude_angle_deg.unwrap() - b.attitude_angle_deg.unwrap()).abs() < 0.5);
         let (ka, kb) = (a.k_dimensionless.unwrap(), b.k_dimensionless.unwrap());
         let (ca, cb) = (a.c_dimensionless.unwrap(), b.c_dimensionless.unwrap());

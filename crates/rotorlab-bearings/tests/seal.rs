@@ -381,7 +381,7 @@ fn lomakin_stiffness_grows_with_pressure_drop() {
 }
 
 /// The fitted K, k, C, c, M, m reproduce the computed impedance between the fit frequencies
-/// (midpoints of the [0, 2Ω] grid and 1.1Ω) within the reported fit residual (×1.5 for the
+/// (midpoints of the [−2Ω, 2Ω] grid and 1.1Ω) within the reported fit residual (×1.5 for the
 /// points between the grid), and the residual of this long seal is small (< 1 %).
 #[test]
 fn fit_reproduces_impedance() {
@@ -751,4 +751,87 @@ fn kanki_kawakami_with_moody_roughness() {
         );
         assert!((a / b - 1.0).abs() < 0.30, "{a} vs {b}");
     }
+}
+
+/// QA (L1): the fit used forward whirl only, so the constants missed the impedance at
+/// backward whirl H(−ω) by 6.3 % of |H| while the reported residual was 0.18 %. The fit
+/// now covers −2Ω … 2Ω and the residual is measured there: at every backward and forward
+/// whirl frequency of [−2Ω, 2Ω] (41 points, and 1.1 Ω backward), computed afresh from the
+/// impedances, |H − H_fit| / max|H| is at most the reported residual (×1.5 between the fit
+/// frequencies), and the Kanki & Kawakami seal's residual stays below the 2 % of the
+/// `seal_frequency_dependent` warning.
+#[test]
+fn fit_residual_covers_backward_whirl() {
+    let (s, omega) = kanki(0.0);
+    let co = s.coefficients(omega).unwrap();
+    let ws: Vec<f64> = (0..41)
+        .map(|k| 2.0 * omega * (k as f64 / 20.0 - 1.0))
+        .chain([-1.1 * omega])
+        .collect();
+    let hs = s.impedances(omega, &ws).unwrap();
+    let hmax = hs.iter().map(|z| h(z).norm()).fold(0.0f64, f64::max);
+    let miss = |z: &Impedance| (h(z) - h(&co.impedance(z.whirl_rad_s))).norm() / hmax;
+    let backward = hs[..20].iter().map(miss).fold(0.0f64, f64::max);
+    let grid = hs[..41].iter().map(miss).fold(0.0f64, f64::max);
+    let between = miss(&hs[41]);
+    println!(
+        "fit residual {:.4e}; backward whirl miss {backward:.4e}, grid {grid:.4e}, at -1.1 Omega {between:.4e}",
+        co.fit_residual
+    );
+    assert!(
+        grid <= co.fit_residual * (1.0 + 1e-9),
+        "{grid} vs {}",
+        co.fit_residual
+    );
+    assert!(backward <= co.fit_residual * (1.0 + 1e-9));
+    assert!(between <= 1.5 * co.fit_residual);
+    assert!(co.fit_residual < 0.02, "{}", co.fit_residual);
+}
+
+/// M2: the Kanki & Kawakami seal with a 5 Pa·s liquid leaks laminarly (axial Reynolds number
+/// 2cW/ν with W = Q/(2πRc) from the computed leakage, about 0.5): the point carries the
+/// warning `seal_laminar` naming the Reynolds numbers; the water seal (2cW/ν ≈ 1.7e4) has
+/// none. The threshold is `MIN_TURBULENT_REYNOLDS` = 2000 on the friction law's Reynolds
+/// number (docs/seals.md).
+#[test]
+fn laminar_seal_warns() {
+    use rotorlab_bearings::seal::MIN_TURBULENT_REYNOLDS;
+    let (water, omega) = kanki(0.0);
+    let p = water.operating_point(omega).unwrap();
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+    let thick = AnnularSeal {
+        viscosity_pa_s: 5.0,
+        ..water
+    };
+    let p = thick.operating_point(omega).unwrap();
+    let q = p.flow_m3_s.unwrap();
+    let w = q / (2.0 * PI * thick.radius_m * thick.clearance_m);
+    let re = 2.0 * thick.clearance_m * w * thick.density_kg_m3 / thick.viscosity_pa_s;
+    let base = thick.base_flow(omega).unwrap();
+    assert!((base.reynolds_axial / re - 1.0).abs() < 1e-9);
+    println!("5 Pa*s: Re axial {re:.3}, warnings {:?}", p.warnings);
+    assert!(re < MIN_TURBULENT_REYNOLDS);
+    assert_eq!(p.warnings.len(), 1);
+    assert_eq!(p.warnings[0].code, "seal_laminar");
+    assert!(p.warnings[0].message.contains("axial Reynolds number"));
+    assert!(thick.min_wall_reynolds(omega, &base) < MIN_TURBULENT_REYNOLDS);
+    let wb = water.base_flow(omega).unwrap();
+    assert!(water.min_wall_reynolds(omega, &wb) > 1e4);
+}
+
+/// The RK4 step count is capped (`MAX_AXIAL_STEPS`): a larger value is refused naming the
+/// field and the limit.
+#[test]
+fn axial_steps_are_capped() {
+    use rotorlab_bearings::seal::MAX_AXIAL_STEPS;
+    let (s, _) = kanki(0.0);
+    let big = AnnularSeal {
+        axial_steps: MAX_AXIAL_STEPS + 1,
+        ..s
+    };
+    let e = big.validate().unwrap_err().to_string();
+    assert!(
+        e.starts_with("axial_steps") && e.contains(&MAX_AXIAL_STEPS.to_string()),
+        "{e}"
+    );
 }

@@ -53,7 +53,9 @@ fn load_between_pads_has_no_cross_coupling() {
     let p = b.operating_point(w, OMEGA, &LoadFrame::default()).unwrap();
     println!(
         "LBP: eps {:.4}, K {:?}, C {:?}",
-        p.eccentricity_ratio, p.k, p.c
+        p.eccentricity_ratio.unwrap(),
+        p.k,
+        p.c
     );
     assert!(p.attitude_angle_deg.unwrap() < 1e-6);
     let (k, c) = (norm(&p.k), norm(&p.c));
@@ -251,8 +253,11 @@ fn ross_tilting_pad_peer() {
             .operating_point(5000.0, OMEGA, &LoadFrame::default())
             .unwrap();
         let e = r["eccentricity_ratio"].as_f64().unwrap();
-        println!("{case}: eps {:.4} vs ROSS {e:.4}", p.eccentricity_ratio);
-        assert!((p.eccentricity_ratio - e).abs() < 0.005);
+        println!(
+            "{case}: eps {:.4} vs ROSS {e:.4}",
+            p.eccentricity_ratio.unwrap()
+        );
+        assert!((p.eccentricity_ratio.unwrap() - e).abs() < 0.005);
         for (ours, name) in [(&p.k, "K_N_per_m"), (&p.c, "C_N_s_per_m")] {
             for i in 0..2 {
                 let want = r[name][i][i].as_f64().unwrap();
@@ -322,13 +327,19 @@ fn someya_tilting_pad_table() {
         let (k, c) = (p.k_dimensionless.unwrap(), p.c_dimensionless.unwrap());
         println!(
             "S {}: eps {:.3}/{} K {:.3}/{} B {:.3}/{}",
-            v[0], p.eccentricity_ratio, v[1], k[1][1], v[6], c[1][1], v[10]
+            v[0],
+            p.eccentricity_ratio.unwrap(),
+            v[1],
+            k[1][1],
+            v[6],
+            c[1][1],
+            v[10]
         );
         assert!(k[0][1].abs() < 1e-9 * k[1][1] && c[0][1].abs() < 1e-9 * c[1][1]);
         if !(0.29..1.11).contains(&v[1]) {
             continue;
         }
-        we = we.max((p.eccentricity_ratio - v[1]).abs());
+        we = we.max((p.eccentricity_ratio.unwrap() - v[1]).abs());
         for (got, want) in [(k[1][1], v[6]), (k[0][0], v[9])] {
             wk = wk.max((got - want).abs() / want);
         }
@@ -369,7 +380,7 @@ fn stiff_pivots_reproduce_rigid_pivots() {
         .operating_point(w, OMEGA, &LoadFrame::default())
         .unwrap();
         let (dk, dc) = (rel(&rigid.k, &stiff.k), rel(&rigid.c, &stiff.c));
-        let de = (rigid.eccentricity_ratio - stiff.eccentricity_ratio).abs();
+        let de = (rigid.eccentricity_ratio.unwrap() - stiff.eccentricity_ratio.unwrap()).abs();
         println!("k_piv 1e15 vs rigid: K {dk:.1e}, C {dc:.1e}, eps {de:.1e}");
         assert!(dk < 1e-6 && dc < 1e-6 && de < 1e-6);
         let full = stiff.pad_coefficients.as_ref().unwrap();
@@ -596,14 +607,18 @@ fn softer_pivots_lower_stiffness_and_damping() {
             .unwrap();
         println!(
             "{pivot:?}: eps {:.4}, kxx {:.4e} kyy {:.4e} cxx {:.4e} cyy {:.4e}",
-            p.eccentricity_ratio, p.k[0][0], p.k[1][1], p.c[0][0], p.c[1][1]
+            p.eccentricity_ratio.unwrap(),
+            p.k[0][0],
+            p.k[1][1],
+            p.c[0][0],
+            p.c[1][1]
         );
         assert!(p.k[0][1].abs() < 1e-9 * norm(&p.k) && p.c[0][1].abs() < 1e-9 * norm(&p.c));
         if let Some(q) = &last {
             for i in 0..2 {
                 assert!(p.k[i][i] < q.k[i][i] && p.c[i][i] < q.c[i][i], "{pivot:?}");
             }
-            assert!(p.eccentricity_ratio > q.eccentricity_ratio);
+            assert!(p.eccentricity_ratio.unwrap() > q.eccentricity_ratio.unwrap());
         }
         last = Some(p);
     }
@@ -708,8 +723,11 @@ fn ross_tilting_pad_pivot_peer() {
             .operating_point(5000.0, OMEGA, &LoadFrame::default())
             .unwrap();
         let e = r["eccentricity_ratio"].as_f64().unwrap();
-        println!("{case}: eps {:.4} vs ROSS {e:.4}", p.eccentricity_ratio);
-        assert!((p.eccentricity_ratio - e).abs() < 0.005);
+        println!(
+            "{case}: eps {:.4} vs ROSS {e:.4}",
+            p.eccentricity_ratio.unwrap()
+        );
+        assert!((p.eccentricity_ratio.unwrap() - e).abs() < 0.005);
         // match ROSS's pads to ours by the pivot angle (deg from +x)
         let pads = p.pads.as_ref().unwrap();
         let dmax = pads.iter().fold(0.0f64, |m, s| m.max(s.pivot_deflection_m));
@@ -856,7 +874,8 @@ fn load_on_pad_without_preload_has_one_stiff_direction() {
         let loads: Vec<f64> = pads.iter().map(|s| s.load_n).collect();
         println!(
             "{load} N: eps {:.4} pad loads {loads:?} K {:?}",
-            p.eccentricity_ratio, p.k
+            p.eccentricity_ratio.unwrap(),
+            p.k
         );
         assert!((loads[0] / load - 1.0).abs() < 1e-6, "{loads:?}");
         assert!(
@@ -869,4 +888,71 @@ fn load_on_pad_without_preload_has_one_stiff_direction() {
             assert!(v.abs() < 1e-9 * kyy, "{:?}", p.k);
         }
     }
+}
+
+/// QA: the 4-pad example with `offset = 0.0` ran for more than a minute. A pivot on the
+/// leading edge of a pad shorter than 180° cannot hold any film pressure (sin φ > 0 over the
+/// whole pad, so every pressure has a moment about the pivot): refused by the validation
+/// with the field and the reason; the same at the trailing edge (offset 1). Pivots just off
+/// the edge (0.01, 0.02) are not refused, but the pads carry almost nothing, and the
+/// equilibrium gives up with "no equilibrium" (the stall test or the film-solve budget
+/// `MAX_FILM_SOLVES` bounds the work) instead of running on.
+#[test]
+fn pivot_on_the_edge_fails_quickly() {
+    for offset in [0.0, 1.0] {
+        let b = tpjb(4, 80.0, 45.0, 0.3, offset);
+        let e = b
+            .operating_point(5000.0, OMEGA, &LoadFrame::default())
+            .unwrap_err();
+        let s = e.to_string();
+        assert!(
+            s.starts_with("pads[0].offset") && s.contains("carries no load"),
+            "{s}"
+        );
+    }
+    for offset in [0.01, 0.02] {
+        let b = tpjb(4, 80.0, 45.0, 0.3, offset);
+        let t = std::time::Instant::now();
+        let e = b
+            .operating_point(5000.0, 2.0 * PI * 50.0, &LoadFrame::default())
+            .unwrap_err();
+        println!("offset {offset}: {e} ({:.2} s)", t.elapsed().as_secs_f64());
+        assert!(matches!(e, BearingError::NoEquilibrium { .. }), "{e}");
+        assert!(e.to_string().contains("the pads carry"), "{e}");
+    }
+}
+
+/// Oversized inputs are refused before anything is allocated (QA: `grid = [100000, 10000]`
+/// was OOM-killed): the grid (at most `MAX_PAD_GRID_CELLS` cells) and the number of pads
+/// (at most `MAX_PADS`), naming the field, the value and the limit.
+#[test]
+fn oversized_pad_inputs_are_refused() {
+    use rotorlab_bearings::tilting::{MAX_PAD_GRID_CELLS, MAX_PADS};
+    let mut b = tpjb(4, 80.0, 45.0, 0.3, 0.5);
+    b.n_theta = 100_000;
+    b.n_z = 10_000;
+    let e = b.validate().unwrap_err().to_string();
+    assert!(
+        e.starts_with("grid") && e.contains("[100000, 10000]") && e.contains("1440"),
+        "{e}"
+    );
+    b.n_theta = 720;
+    b.n_z = 40;
+    let e = b.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("28800 cells") && e.contains(&MAX_PAD_GRID_CELLS.to_string()),
+        "{e}"
+    );
+    let many = tpjb(MAX_PADS + 1, 5.0, 0.0, 0.3, 0.5);
+    let e = many.validate().unwrap_err().to_string();
+    assert!(e.starts_with("pads") && e.contains("at most 32"), "{e}");
+    // in a file: `pads = 10^12` is refused before the pads are made
+    let text = "type = \"tilting-pad\"\ndiameter = \"100 mm\"\nlength = \"50 mm\"\nclearance = \"100 um\"\nviscosity = \"0.02 Pa*s\"\npads = 1000000000000\narc = \"80 deg\"\n";
+    let e = rotorlab_bearings::file::parse(text, "t.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("t.toml: pads") && e.contains("1000000000000 pads"),
+        "{e}"
+    );
 }
