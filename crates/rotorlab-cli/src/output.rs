@@ -141,6 +141,20 @@ pub fn speeds(flag: &str, text: &str) -> Result<Vec<f64>, Failure> {
     Ok(v)
 }
 
+/// Parse a list of whirl frequencies (`--whirl`): like [`speeds`], but a negative or
+/// non-finite value is reported as a whirl frequency in Hz.
+pub fn frequencies(flag: &str, text: &str) -> Result<Vec<f64>, Failure> {
+    let v = units::parse_list(text, Quantity::AngularSpeed).map_err(|e| anyhow!("{flag}: {e}"))?;
+    if let Some(w) = v.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        return Err(anyhow!(
+            "{flag}: whirl frequency {} Hz in '{text}' is not a finite frequency >= 0 (backward whirl is in the coefficients: give magnitudes)",
+            format_g(units::rad_s_to_hz(*w))
+        )
+        .into());
+    }
+    Ok(v)
+}
+
 /// A number with at most 9 significant digits, trailing zeros dropped (-5.000000000000001 →
 /// "-5").
 pub fn format_g(x: f64) -> String {

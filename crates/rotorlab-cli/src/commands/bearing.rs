@@ -20,20 +20,21 @@ pub struct Args {
     /// Static load on the bearing, with unit (e.g. 5kN); journal bearings only
     #[arg(long, allow_hyphen_values = true)]
     pub load: Option<String>,
-    /// Direction of the load from +x towards +y (default -90deg: along -y)
-    #[arg(long, default_value = "-90deg", allow_hyphen_values = true)]
-    pub load_angle: String,
+    /// Direction of the load from +x towards +y (default -90deg: along -y); journal and
+    /// rolling-element bearings only
+    #[arg(long, allow_hyphen_values = true)]
+    pub load_angle: Option<String>,
     /// Print one JSON object instead of tables
     #[arg(long)]
     pub json: bool,
     /// Write speed and the 8 coefficients (SI) as CSV
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Write the coefficients against speed to this SVG/PNG file
+    /// Write the coefficients against speed to this SVG/PNG file (.svg or .png)
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
-    /// Write the mid-plane film pressure at the first speed (finite-length bearings) to this
-    /// SVG/PNG file
+    /// Write the mid-plane film pressure at the first speed (plain and tilting-pad bearings)
+    /// to this SVG/PNG file (.svg or .png)
     #[arg(long, value_name = "FILE")]
     pub pressure: Option<PathBuf>,
     /// Whirl frequencies (e.g. 0Hz..400Hz:9): also give K(ω), C(ω), M at each speed for the
@@ -56,30 +57,101 @@ struct WhirlPoint {
     m: [[f64; 2]; 2],
 }
 
+/// A warning of the run: `{code, message}` as every command's, with the speeds it applies to
+/// (`speeds_rpm`, empty for a warning about the definition as a whole); each point also
+/// lists its own (`points[].warnings`).
+#[derive(Serialize)]
+struct RunWarning {
+    code: String,
+    message: String,
+    speeds_rpm: Vec<f64>,
+}
+
 #[derive(Serialize)]
 struct Output<'a> {
     bearing: &'a str,
     kind: &'static str,
     frame: &'static str,
     dimensionless_frame: &'static str,
+    /// the lubricant's dynamic viscosity, Pa·s (given, or from `oil` and `temperature`;
+    /// `null` where there is none)
+    viscosity_pa_s: Option<f64>,
     load_n: Option<f64>,
     load_direction: [f64; 2],
     points: &'a [OperatingPoint],
     /// K(ω), C(ω), M at each speed and whirl frequency (`--whirl`)
     #[serde(skip_serializing_if = "Option::is_none")]
     whirl: Option<&'a [WhirlPoint]>,
+    warnings: &'a [RunWarning],
+}
+
+/// The run's warnings: those of the definition, then one per code of the points' warnings,
+/// with the message of the first speed it occurs at and the speeds it applies to.
+fn run_warnings(def: &BearingDef, pts: &[OperatingPoint]) -> Vec<RunWarning> {
+    let mut out: Vec<RunWarning> = def
+        .definition_warnings()
+        .into_iter()
+        .map(|w| RunWarning {
+            code: w.code,
+            message: w.message,
+            speeds_rpm: Vec::new(),
+        })
+        .collect();
+    for p in pts {
+        for w in &p.warnings {
+            match out.iter_mut().find(|r| r.code == w.code) {
+                Some(r) => r.speeds_rpm.push(p.speed_rpm),
+                None => out.push(RunWarning {
+                    code: w.code.clone(),
+                    message: w.message.clone(),
+                    speeds_rpm: vec![p.speed_rpm],
+                }),
+            }
+        }
+    }
+    for r in &mut out {
+        let n = r.speeds_rpm.len();
+        if n > 1 {
+            r.message.push_str(&format!(
+                " (and at {} more of the {} speeds, up to {} rpm; points[].warnings has each)",
+                n - 1,
+                pts.len(),
+                output::format_g(r.speeds_rpm[n - 1])
+            ));
+        }
+    }
+    out
+}
+
+/// Refuse a plot file that is neither .svg nor .png (the plot layer writes those two).
+fn check_plot_path(flag: &str, p: &std::path::Path) -> Result<(), Failure> {
+    let ext = p
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("svg" | "png") => Ok(()),
+        other => Err(anyhow!(
+            "{flag}: '{}' {}: plots are written as SVG (.svg) or PNG (.png)",
+            p.display(),
+            match other {
+                Some(e) => format!("has the extension .{e}"),
+                None => "has no extension".to_string(),
+            }
+        )
+        .into()),
+    }
 }
 
 const FRAME: &str = "rotor frame: x horizontal, y vertical, rotation from +x to +y; F = -K q - C q' on the shaft, row = force direction";
 
 fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[OperatingPoint]) {
-    // journals, dampers and seals have an eccentricity and a film; rolling-element and
-    // magnetic bearings have neither
-    let film = !matches!(
-        def,
-        BearingDef::Rolling { .. } | BearingDef::Magnetic { .. }
-    );
     println!("{} ({})", def.name(), def.kind());
+    if let Some(mu) = def.viscosity_pa_s() {
+        println!(
+            "viscosity {} Pa*s",
+            output::format_g(rotorlab_bearings::round_significant(mu, 5))
+        );
+    }
     if let Some(w) = load {
         println!(
             "load {w:.1} N towards ({:.3}, {:.3}); coefficients in the {FRAME}",
@@ -111,18 +183,10 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
         println!(
             "{:>9.1}  {:>7}  {:>8}  {:>9}  {:>9}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}  {:>10.4}",
             p.whirl_hz.unwrap_or(p.speed_rpm),
-            if film {
-                format!("{:.4}", p.eccentricity_ratio)
-            } else {
-                "-".to_string()
-            },
+            opt(p.eccentricity_ratio, 4),
             opt(p.attitude_angle_deg, 2),
             opt(p.sommerfeld, 4),
-            if film {
-                format!("{:.3}", p.min_film_m * 1e6)
-            } else {
-                "-".to_string()
-            },
+            opt(p.min_film_m.map(|h| h * 1e6), 3),
             p.k[0][0] / 1e6,
             p.k[0][1] / 1e6,
             p.k[1][0] / 1e6,
@@ -265,112 +329,85 @@ fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[Op
 
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let def = load(&a.def).map_err(bearing_err)?;
+    for (flag, p) in [("--plot", &a.plot), ("--pressure", &a.pressure)] {
+        if let Some(p) = p {
+            check_plot_path(flag, p)?;
+        }
+    }
+    if a.pressure.is_some()
+        && !matches!(
+            def,
+            BearingDef::Plain { .. } | BearingDef::TiltingPad { .. }
+        )
+    {
+        {
+            return Err(anyhow!(
+                "--pressure: the pressure field is computed for type = \"plain\" and \"tilting-pad\" bearings; {} has none{}",
+                rotorlab_bearings::with_article(def.kind()),
+                if matches!(def, BearingDef::Seal { .. } | BearingDef::Labyrinth { .. }) {
+                    " (pressure fields are not available for seals: a labyrinth lists its cavity pressures)"
+                } else {
+                    ""
+                }
+            )
+            .into());
+        }
+    }
     let speeds = output::speeds("--speeds", &a.speeds)?;
+    // a table against speed: the points must come in order (a plot joins them)
+    for w in speeds.windows(2) {
+        if w[1] <= w[0] {
+            return Err(anyhow!(
+                "--speeds: speeds must be strictly increasing, but {} rpm follows {} rpm",
+                output::format_g(rotorlab_bearings::clean_rpm(units::rad_s_to_rpm(w[1]))),
+                output::format_g(rotorlab_bearings::clean_rpm(units::rad_s_to_rpm(w[0])))
+            )
+            .into());
+        }
+    }
     let load_n = match &a.load {
         Some(s) => Some(units::parse(s, Quantity::Force).map_err(|e| anyhow!("--load: {e}"))?),
         None => None,
     };
-    if load_n.is_some() && !def.needs_load() {
+    if !def.needs_load() {
         let why = match def {
-            rotorlab_bearings::file::BearingDef::Seal { .. }
-            | rotorlab_bearings::file::BearingDef::Labyrinth { .. } => {
+            BearingDef::Seal { .. } | BearingDef::Labyrinth { .. } => {
                 "the seal model is for a centred rotor"
+            }
+            BearingDef::Magnetic { .. } => {
+                "its actuator and controller are linearised about the centred rotor, and the static load, carried by the bias currents and the controller, does not enter the coefficients"
             }
             _ => "its orbit is given by eccentricity_ratio",
         };
-        return Err(anyhow!(
-            "--load: {} takes no load ({why})",
-            rotorlab_bearings::with_article(def.kind())
-        )
-        .into());
+        for (flag, given) in [
+            ("--load", a.load.is_some()),
+            ("--load-angle", a.load_angle.is_some()),
+        ] {
+            if given {
+                return Err(anyhow!(
+                    "{flag}: {} takes no load ({why})",
+                    rotorlab_bearings::with_article(def.kind())
+                )
+                .into());
+            }
+        }
     }
-    let frame = LoadFrame::from_angle(specs::angle("--load-angle", &a.load_angle)?);
+    let frame = LoadFrame::from_angle(specs::angle(
+        "--load-angle",
+        a.load_angle.as_deref().unwrap_or("-90deg"),
+    )?);
     let pts = def
         .operating_points(&speeds, load_n, &frame)
         .map_err(bearing_err)?;
-    // a seal's K, C, M are a fit to a frequency-dependent impedance: say how good
-    if let Some((res, rpm)) = pts
-        .iter()
-        .filter_map(|p| p.impedance_fit_residual.map(|r| (r, p.speed_rpm)))
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .filter(|(r, _)| *r > 0.02)
-    {
-        ctx.warn(&[rotorlab_core::Warning::new(
-            "seal_frequency_dependent",
-            format!(
-                "the seal's impedance departs from K + iwC - w^2 M by up to {:.1} % of its size over whirl 0..2x speed (at {rpm:.0} rpm): use the impedance at the whirl frequency for stability",
-                100.0 * res
-            ),
-        )]);
-    }
-    // a gas labyrinth: say when the last tooth is choked (Fliegner's formula, which is not
-    // continuous with Neumann's) and when an upstream tooth would be sonic (not modelled)
-    // Childs' short-seal closed forms assume L/D small (he compares up to about 0.25)
-    if let BearingDef::Seal { seal, .. } = &def {
-        let ld = seal.length_m / (2.0 * seal.radius_m);
-        if seal.model == rotorlab_bearings::seal::SealModel::Short && ld > 0.25 {
-            ctx.warn(&[rotorlab_core::Warning::new(
-                "short_seal_length",
-                format!(
-                    "L/D = {ld:.2}: Childs' short-seal forms are derived for short seals (L/D up to about 0.25); model = \"finite\" integrates the full length"
-                ),
-            )]);
-        }
-    }
-    if let BearingDef::Labyrinth { seal, .. } = &def {
-        let flow = seal.flow(speeds[0]).map_err(bearing_err)?;
-        if flow.choked {
-            ctx.warn(&[rotorlab_core::Warning::new(
-                "labyrinth_choked",
-                format!(
-                    "the last tooth is choked (exit/last-cavity pressure ratio below {:.4}): the leakage is Fliegner's and no longer depends on the exit pressure; near the onset it is about 1.5 % below Neumann's",
-                    seal.critical_ratio()
-                ),
-            )]);
-        }
-        if !flow.subcritical_teeth.is_empty() {
-            ctx.warn(&[rotorlab_core::Warning::new(
-                "labyrinth_sonic_tooth",
-                format!(
-                    "teeth {:?} have a pressure ratio below the critical {:.4}: they would be sonic, which the model (choking checked at the last tooth only) does not represent; the leakage and coefficients are doubtful",
-                    flow.subcritical_teeth,
-                    seal.critical_ratio()
-                ),
-            )]);
-        }
-    }
-    // a direction without stiffness (tilting pads loaded on a pad with zero preload: the
-    // unloaded pads carry nothing and the loaded one resists only along its pivot line; a
-    // lightly loaded rolling bearing with clearance) leaves the position there undetermined
-    if let Some(p) = pts.iter().find(|p| {
-        let k = p.k;
-        let n2: f64 = k.iter().flatten().map(|v| v * v).sum();
-        n2 > 0.0 && (k[0][0] * k[1][1] - k[0][1] * k[1][0]).abs() <= 1e-6 * n2
-    }) {
-        ctx.warn(&[rotorlab_core::Warning::new(
-            "singular_stiffness",
-            format!(
-                "the stiffness matrix is singular at {:.0} rpm: one direction has (almost) no stiffness, so the shaft's position along it is not fixed by the bearing (tilting pads: zero preload with unloaded pads, add preload or load between pads; rolling bearings: a light load on an internal clearance loads one element); a rotor model gets no support stiffness there",
-                p.speed_rpm
-            ),
-        )]);
-    }
-    // the laminar film theory is doubtful above the Taylor-vortex limit (seals use a
-    // turbulent bulk-flow model)
-    let laminar = def.laminar();
-    if let Some(p) = pts.iter().find(|p| {
-        laminar && matches!((p.reynolds_number, p.reynolds_limit), (Some(r), Some(l)) if r > l)
-    }) {
-        ctx.warn(&[rotorlab_core::Warning::new(
-            "laminar_doubtful",
-            format!(
-                "film Reynolds number {:.0} exceeds the Taylor-vortex limit {:.0} from {:.0} rpm: the laminar theory used is doubtful (turbulence = \"ng-pan\" corrects plain and tilting-pad bearings)",
-                p.reynolds_number.unwrap_or(0.0),
-                p.reynolds_limit.unwrap_or(0.0),
-                p.speed_rpm
-            ),
-        )]);
-    }
+    // what is doubtful (the calculators' per-point warnings and the definition's), once per
+    // code on stderr
+    let warnings = run_warnings(&def, &pts);
+    ctx.warn(
+        &warnings
+            .iter()
+            .map(|w| rotorlab_core::Warning::new(w.code.clone(), w.message.clone()))
+            .collect::<Vec<_>>(),
+    );
     let whirl = match &a.whirl {
         None => None,
         Some(list) => Some(whirl_points(&def, list, load_n, &frame, &speeds)?),
@@ -383,10 +420,12 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
                 kind: def.kind(),
                 frame: FRAME,
                 dimensionless_frame: FRAME_NOTE,
+                viscosity_pa_s: def.viscosity_pa_s(),
                 load_n,
                 load_direction: frame.load_direction,
                 points: &pts,
                 whirl: whirl.as_deref(),
+                warnings: &warnings,
             },
         )?;
     } else {
@@ -403,7 +442,8 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
             s.push_str(&format!(
                 "{},{},{},{},{},{},{},{},{},{}\n",
                 q.speed_rpm,
-                q.eccentricity_ratio,
+                q.eccentricity_ratio
+                    .map_or(String::new(), |e| e.to_string()),
                 q.k[0][0],
                 q.k[0][1],
                 q.k[1][0],
@@ -462,7 +502,7 @@ fn whirl_points(
         )
         .into());
     }
-    let freqs = output::speeds("--whirl", list)?;
+    let freqs = output::frequencies("--whirl", list)?;
     let angle = frame.load_direction[1].atan2(frame.load_direction[0]);
     let table = rotorlab_bearings::whirl_table(def, load_n.unwrap_or(0.0), angle, speeds, &freqs)
         .map_err(bearing_err)?;
@@ -471,8 +511,11 @@ fn whirl_points(
         for &w in &freqs {
             let (co, _) = table.at_whirl(om, w).map_err(|e| anyhow!("--whirl: {e}"))?;
             v.push(WhirlPoint {
-                speed_rpm: om * 30.0 / std::f64::consts::PI,
-                whirl_hz: w / (2.0 * std::f64::consts::PI),
+                speed_rpm: rotorlab_bearings::clean_rpm(om * 30.0 / std::f64::consts::PI),
+                whirl_hz: rotorlab_bearings::round_significant(
+                    w / (2.0 * std::f64::consts::PI),
+                    12,
+                ),
                 k: co.k,
                 c: co.c,
                 m: co.m,
