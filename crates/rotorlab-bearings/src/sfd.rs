@@ -135,7 +135,10 @@ impl SqueezeFilmDamper {
             min_film_m: Some(self.clearance_m * (1.0 - self.eccentricity_ratio)),
             k: [[kk, 0.0], [0.0, kk]],
             c: [[cc, 0.0], [0.0, cc]],
-            whirl_hz: Some(omega / (2.0 * std::f64::consts::PI)),
+            whirl_hz: Some(crate::round_significant(
+                omega / (2.0 * std::f64::consts::PI),
+                12,
+            )),
             ..crate::OperatingPoint::at_speed(omega)
         })
     }
