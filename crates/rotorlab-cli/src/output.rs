@@ -97,11 +97,28 @@ fn png_figure(_: &rotorlab_plot::Figure) -> anyhow::Result<Vec<u8>> {
     png_chart(&rotorlab_plot::Chart::default())
 }
 
+/// A plot path must end in .svg or .png (any case) or have no extension (SVG): another
+/// extension (.pdf, .jpg) is refused rather than written as SVG under a misleading name.
+pub fn check_plot_path(flag: &str, p: &Path) -> Result<(), Failure> {
+    let ext = p
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match ext.as_deref() {
+        None | Some("svg" | "png") => Ok(()),
+        Some(e) => Err(anyhow!(
+            "{flag}'{}' has the extension .{e}: plots are written as SVG (.svg) or PNG (.png)",
+            p.display(),
+        )
+        .into()),
+    }
+}
+
 fn write_plot(
     path: &Path,
     svg: impl FnOnce() -> Result<String, rotorlab_plot::PlotError>,
     png: impl FnOnce() -> anyhow::Result<Vec<u8>>,
 ) -> Result<(), Failure> {
+    check_plot_path("", path)?;
     let bytes = if path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"))

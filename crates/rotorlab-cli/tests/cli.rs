@@ -202,6 +202,29 @@ fn speeds_without_units_are_refused() {
 /// gigabytes. Every `START..STOP:COUNT` list is refused above 1 000 000 points (the limit of
 /// `rotorlab_core::units::parse_list`) before anything is allocated, with the flag and the
 /// count in the message; so is a `bearing --speeds` x `--whirl` table above that size.
+/// A plot path with an extension other than .svg or .png is refused (it was written as SVG
+/// under the misleading name); no extension still gives SVG.
+#[test]
+fn plot_extension_is_checked() {
+    let model = repo("examples/friswell_5_9_1.toml");
+    let dir = std::env::temp_dir().join(format!("rotorlab-plotext-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let pdf = dir.join("campbell.pdf");
+    let (code, _, err) = run(&["campbell", &model, "--plot", pdf.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains(".pdf") && err.contains("SVG (.svg) or PNG (.png)"),
+        "{err}"
+    );
+    assert!(!pdf.exists());
+    let bare = dir.join("campbell");
+    let (code, _, err) = run(&["campbell", &model, "--plot", bare.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&bare).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(text.starts_with("<svg"), "{}", &text[..40.min(text.len())]);
+}
+
 #[test]
 fn huge_sweeps_are_refused() {
     let model = repo("examples/friswell_5_9_1.toml");

@@ -123,25 +123,6 @@ fn run_warnings(def: &BearingDef, pts: &[OperatingPoint]) -> Vec<RunWarning> {
     out
 }
 
-/// Refuse a plot file that is neither .svg nor .png (the plot layer writes those two).
-fn check_plot_path(flag: &str, p: &std::path::Path) -> Result<(), Failure> {
-    let ext = p
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase());
-    match ext.as_deref() {
-        Some("svg" | "png") => Ok(()),
-        other => Err(anyhow!(
-            "{flag}: '{}' {}: plots are written as SVG (.svg) or PNG (.png)",
-            p.display(),
-            match other {
-                Some(e) => format!("has the extension .{e}"),
-                None => "has no extension".to_string(),
-            }
-        )
-        .into()),
-    }
-}
-
 const FRAME: &str = "rotor frame: x horizontal, y vertical, rotation from +x to +y; F = -K q - C q' on the shaft, row = force direction";
 
 fn print_table(def: &BearingDef, load: Option<f64>, frame: &LoadFrame, pts: &[OperatingPoint]) {
@@ -331,7 +312,7 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let def = load(&a.def).map_err(bearing_err)?;
     for (flag, p) in [("--plot", &a.plot), ("--pressure", &a.pressure)] {
         if let Some(p) = p {
-            check_plot_path(flag, p)?;
+            output::check_plot_path(&format!("{flag}: "), p)?;
         }
     }
     if a.pressure.is_some()
