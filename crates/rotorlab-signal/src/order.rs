@@ -361,6 +361,27 @@ pub struct TacholessOptions {
 /// integral of the speed. θ = 0 is not a mark on the shaft: phases relative to it are
 /// arbitrary (the model is `referenced: false`).
 pub fn tacholess(x: &[f64], fs_hz: f64, t0_s: f64, o: &TacholessOptions) -> Result<AngleModel> {
+    tacholess_checked(x, fs_hz, t0_s, o).map(|(m, _)| m)
+}
+
+/// A frame whose followed peak stands less than this many times above the median line of its
+/// search band is weak: the band then holds no clear component, and the peak is noise (a
+/// noise-only band's largest line is about 3× its median: Rayleigh-distributed amplitudes,
+/// a few hundred to a few thousand lines).
+pub const TACHOLESS_WEAK_PEAK: f64 = 6.0;
+
+/// [`tacholess`] with what is doubtful: `tacholess_weak_component` when the followed peak
+/// stands less than [`TACHOLESS_WEAK_PEAK`] times above its band's median in some frames
+/// (the speed there follows noise), and `tacholess_phase_not_refined` when a phase
+/// refinement pass was not applied (the component's phase runs backwards where it vanishes,
+/// or the record is shorter than 4 revolutions): the frame-speed angle is then kept, with
+/// its drift.
+pub fn tacholess_checked(
+    x: &[f64],
+    fs_hz: f64,
+    t0_s: f64,
+    o: &TacholessOptions,
+) -> Result<(AngleModel, Vec<Warning>)> {
     if !(o.order > 0.0 && o.min_rpm > 0.0 && o.max_rpm > o.min_rpm) {
         return Err(SignalError::invalid(
             "tacholess",
@@ -380,6 +401,8 @@ pub fn tacholess(x: &[f64], fs_hz: f64, t0_s: f64, o: &TacholessOptions) -> Resu
     let (flo, fhi) = (o.order * o.min_rpm / 60.0, o.order * o.max_rpm / 60.0);
     let mut tk = Vec::new();
     let mut fr = Vec::new();
+    let mut weak = Vec::new();
+    let mut band = Vec::new();
     for s in crate::spectrum::frame_starts(x.len(), n, step) {
         let sp = amplitude_spectrum(&x[s..s + n], fs_hz, "", &so)?;
         let k0 = ((flo / sp.resolution_hz).floor() as usize).max(1);
@@ -396,6 +419,13 @@ pub fn tacholess(x: &[f64], fs_hz: f64, t0_s: f64, o: &TacholessOptions) -> Resu
         let p = crate::spectrum::interpolate_peak(&sp, k);
         tk.push(t0_s + (s as f64 + n as f64 / 2.0) / fs_hz);
         fr.push(p.frequency_hz / o.order);
+        band.clear();
+        band.extend_from_slice(&sp.amplitude[k0..=k1]);
+        let mid = band.len() / 2;
+        let median = *band.select_nth_unstable_by(mid, f64::total_cmp).1;
+        if !(sp.amplitude[k] > TACHOLESS_WEAK_PEAK * median) {
+            weak.push(*tk.last().expect("pushed"));
+        }
     }
     if tk.len() < 3 {
         return Err(SignalError::invalid(
@@ -411,14 +441,40 @@ pub fn tacholess(x: &[f64], fs_hz: f64, t0_s: f64, o: &TacholessOptions) -> Resu
     for k in 1..tk.len() {
         th[k] = th[k - 1] + PI * (fr[k] + fr[k - 1]) * (tk[k] - tk[k - 1]);
     }
+    let n_frames = tk.len();
     let mut m = AngleModel::new(tk, th, false)?;
     m.rate = fr.iter().map(|f| 2.0 * PI * f).collect();
     // the frame-by-frame speed carries errors of a fraction of a line that the integral turns
     // into a drifting angle; the phase of the followed component itself corrects it
-    for _ in 0..TACHOLESS_PHASE_PASSES {
-        m = refine_by_phase(x, fs_hz, t0_s, &m, o.order)?;
+    let mut warnings = Vec::new();
+    if let (Some(a), Some(b)) = (weak.first(), weak.last()) {
+        warnings.push(Warning::new(
+            "tacholess_weak_component",
+            format!(
+                "the order-{} component stands less than {TACHOLESS_WEAK_PEAK}x above the median of its search band in {} of {} frames (between {a:.2} and {b:.2} s): the speed there follows noise; check the speed range and the order, or use a keyphasor",
+                o.order,
+                weak.len(),
+                n_frames,
+            ),
+        ));
     }
-    Ok(m)
+    for pass in 0..TACHOLESS_PHASE_PASSES {
+        let (refined, why) = refine_by_phase(x, fs_hz, t0_s, &m, o.order)?;
+        match why {
+            None => m = refined,
+            Some(why) => {
+                warnings.push(Warning::new(
+                    "tacholess_phase_not_refined",
+                    format!(
+                        "phase refinement pass {} of the tacholess angle not applied ({why}): the frame-speed angle is kept, and its phases may drift over the record",
+                        pass + 1
+                    ),
+                ));
+                break;
+            }
+        }
+    }
+    Ok((m, warnings))
 }
 
 /// Phase-demodulation passes of [`tacholess`].
@@ -436,12 +492,12 @@ fn refine_by_phase(
     t0_s: f64,
     m: &AngleModel,
     order: f64,
-) -> Result<AngleModel> {
+) -> Result<(AngleModel, Option<&'static str>)> {
     const SPR: usize = 64;
     let a = resample_angle(x, fs_hz, t0_s, m, SPR)?;
     let n = a.samples.len();
     if n < 4 * SPR {
-        return Ok(m.clone());
+        return Ok((m.clone(), Some("the record is shorter than 4 revolutions")));
     }
     let dth = 2.0 * PI / SPR as f64;
     let mut cs = Vec::with_capacity(n + 1);
@@ -471,15 +527,18 @@ fn refine_by_phase(
         let theta = a.theta_start + j as f64 * dth + (ph - first) / order;
         if th.last().is_some_and(|&l| theta <= l) {
             // a phase that runs backwards (the component vanishes there): keep the coarse model
-            return Ok(m.clone());
+            return Ok((
+                m.clone(),
+                Some("the component's phase runs backwards where it vanishes"),
+            ));
         }
         t.push(a.times_s[j]);
         th.push(theta);
     }
     if t.len() < 3 {
-        return Ok(m.clone());
+        return Ok((m.clone(), Some("fewer than 3 revolutions with a component")));
     }
-    AngleModel::new(t, th, false)
+    Ok((AngleModel::new(t, th, false)?, None))
 }
 
 /// A signal resampled to uniform shaft-angle increments.

@@ -6,7 +6,7 @@ use rotorlab_signal::envelope::{BandSelection, EnvelopeOptions, envelope_spectru
 use rotorlab_signal::nonlinear::{Embedding, LyapunovOptions, largest_lyapunov, poincare};
 use rotorlab_signal::order::{
     AngleModel, KeyphasorOptions, OrderTrackOptions, Tacho, TacholessOptions, order_track,
-    tacholess,
+    tacholess, tacholess_checked,
 };
 use rotorlab_signal::spectrum::{
     Detrend, SpectrumOptions, WelchOptions, amplitude_spectrum, welch,
@@ -497,4 +497,73 @@ fn file_reading_messages() {
     assert!(e.contains("not a readable MATLAB v5 file"), "{e}");
     assert!(!e.contains("ParseError") && !e.contains("code:"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Tacholess speed where the followed component vanishes: the run-up of
+/// `tacholess_angle_does_not_drift` (10 → 40 Hz in 20 s), its 1X faded out between 8 and 12 s
+/// over white noise of 0.02 µm RMS (xorshift). The frames whose band holds no clear peak are
+/// reported (`tacholess_weak_component`, their span inside the gap widened by one frame of
+/// 1.6 s); the clean record gives no warning at all. (Before, the speed there followed the
+/// noise without a word.)
+#[test]
+fn tacholess_warns_where_the_component_vanishes() {
+    let (fs, n) = (5120.0, 102400);
+    let opts = TacholessOptions {
+        order: 1.0,
+        min_rpm: 500.0,
+        max_rpm: 2500.0,
+        nfft: 8192,
+        overlap: 0.5,
+    };
+    let mut seed: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut noise = || {
+        // sum of 4 uniforms: near-Gaussian, variance 4/12
+        (0..4)
+            .map(|_| {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            })
+            .sum::<f64>()
+            * (3.0f64).sqrt()
+    };
+    let run = |fade: bool, noise: &mut dyn FnMut() -> f64| -> Vec<f64> {
+        (0..n)
+            .map(|i| {
+                let t = i as f64 / fs;
+                let th = 2.0 * PI * (10.0 * t + 0.75 * t * t);
+                let a = if fade && (8.0..12.0).contains(&t) {
+                    0.0
+                } else {
+                    2.0
+                };
+                a * (th - 0.5).cos() + 0.02 * noise()
+            })
+            .collect()
+    };
+    let (_, w) = tacholess_checked(&run(false, &mut noise), fs, 0.0, &opts).unwrap();
+    assert!(w.is_empty(), "{w:?}");
+    let (_, w) = tacholess_checked(&run(true, &mut noise), fs, 0.0, &opts).unwrap();
+    let weak = w
+        .iter()
+        .find(|w| w.code == "tacholess_weak_component")
+        .unwrap_or_else(|| panic!("{w:?}"));
+    // "between A and B s": frame centres inside the gap widened by one frame (1.6 s)
+    let nums: Vec<f64> = weak
+        .message
+        .split("between ")
+        .nth(1)
+        .unwrap()
+        .split(" s)")
+        .next()
+        .unwrap()
+        .split(" and ")
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        nums[0] >= 8.0 - 0.8 && nums[1] <= 12.0 + 0.8 && nums[0] < nums[1],
+        "{}",
+        weak.message
+    );
 }

@@ -383,12 +383,10 @@ pub fn angle_model(
                 "no_keyphasor",
                 "tacholess speed: phases are relative to an arbitrary start, not to a mark on the shaft",
             )]);
-            Ok(rotorlab_signal::order::tacholess(
-                &sig.samples,
-                sig.fs_hz,
-                sig.t0_s,
-                &o,
-            )?)
+            let (m, warnings) =
+                rotorlab_signal::order::tacholess_checked(&sig.samples, sig.fs_hz, sig.t0_s, &o)?;
+            ctx.warn(&warnings);
+            Ok(m)
         }
     }
 }
