@@ -503,3 +503,62 @@ fn signal_bad_input() {
         &["--to is needed", "--units"],
     );
 }
+
+/// The speed reference's warnings reach the JSON `warnings` (they were printed on stderr
+/// only, against docs/cli.md): a tacholess Bode and cascade carry `no_keyphasor`; with the
+/// keyphasor channel of the same record, the Bode has none of it.
+#[test]
+fn speed_reference_warnings_are_in_the_json() {
+    let input = format!("{}:probe", repo("examples/signal/runup.csv"));
+    let codes = |v: &Value| -> Vec<String> {
+        v["warnings"]
+            .as_array()
+            .unwrap_or_else(|| panic!("no warnings array: {v}"))
+            .iter()
+            .map(|w| w["code"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let tl = json(&[
+        "signal",
+        "bode",
+        &input,
+        "--tacholess",
+        "300rpm..6000rpm",
+        "--step",
+        "100rpm",
+        "--json",
+    ]);
+    assert!(
+        codes(&tl).contains(&"no_keyphasor".to_string()),
+        "{:?}",
+        codes(&tl)
+    );
+    let kp = json(&[
+        "signal",
+        "bode",
+        &input,
+        "--keyphasor",
+        "keyphasor",
+        "--step",
+        "100rpm",
+        "--json",
+    ]);
+    assert!(
+        !codes(&kp).contains(&"no_keyphasor".to_string()),
+        "{:?}",
+        codes(&kp)
+    );
+    let cascade = json(&[
+        "signal",
+        "cascade",
+        &input,
+        "--tacholess",
+        "300rpm..6000rpm",
+        "--json",
+    ]);
+    assert!(
+        codes(&cascade).contains(&"no_keyphasor".to_string()),
+        "{:?}",
+        codes(&cascade)
+    );
+}

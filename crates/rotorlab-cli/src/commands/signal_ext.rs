@@ -255,7 +255,7 @@ struct OrbitOut {
 fn orbit_cmd(a: OrbitArgs, ctx: &Context) -> Result<(), Failure> {
     let (path, sa, sb) = load_pair(&a.input, ctx)?;
     let pr = probes(&a.probes)?;
-    let model = angle_model(&a.speed, &a.input, &path, &sa, ctx)?;
+    let (model, angle_warnings) = angle_model(&a.speed, &a.input, &path, &sa, ctx)?;
     let conv = amplitude(&a.amplitude)?;
     let orders = parse_orders(&a.orders)?;
     let maxo = orders.iter().cloned().fold(0.0, f64::max);
@@ -343,6 +343,7 @@ fn orbit_cmd(a: OrbitArgs, ctx: &Context) -> Result<(), Failure> {
         }
     }
     ctx.warn(&out.warnings);
+    out.warnings.splice(0..0, angle_warnings);
     if a.json {
         return output::print_json("signal orbit", &out);
     }
@@ -639,7 +640,7 @@ struct CenterlineOut {
 fn centerline_cmd(a: CenterlineArgs, ctx: &Context) -> Result<(), Failure> {
     let (path, sa, sb) = load_pair(&a.input, ctx)?;
     let pr = probes(&a.probes)?;
-    let model = angle_model(&a.speed, &a.input, &path, &sa, ctx)?;
+    let (model, angle_warnings) = angle_model(&a.speed, &a.input, &path, &sa, ctx)?;
     let volts_per_m = match &a.gap_sensitivity {
         Some(s) => {
             let s = Sensitivity::parse(s).map_err(|e| anyhow!("--gap-sensitivity: {e}"))?;
@@ -732,7 +733,7 @@ fn centerline_cmd(a: CenterlineArgs, ctx: &Context) -> Result<(), Failure> {
             &rotorlab_report::signal_ext::centerline_chart(&c, &title),
         )?;
     }
-    let out = CenterlineOut {
+    let mut out = CenterlineOut {
         file: path.display().to_string(),
         channels: [sa.meta.name.clone(), sb.meta.name.clone()],
         probe_angles_deg: [pr.angle_a_deg, pr.angle_b_deg],
@@ -744,6 +745,7 @@ fn centerline_cmd(a: CenterlineArgs, ctx: &Context) -> Result<(), Failure> {
         warnings: c.warnings,
     };
     ctx.warn(&out.warnings);
+    out.warnings.splice(0..0, angle_warnings);
     if a.json {
         return output::print_json("signal centerline", &out);
     }
@@ -1442,8 +1444,8 @@ fn poincare_cmd(a: PoincareArgs, ctx: &Context) -> Result<(), Failure> {
         }
         None => (read_channel(&a.input, &path, ch.as_deref(), ctx)?, None),
     };
-    let model = angle_model(&a.speed, &a.input, &path, &x, ctx)?;
-    let p = nonlinear::poincare(
+    let (model, angle_warnings) = angle_model(&a.speed, &a.input, &path, &x, ctx)?;
+    let mut p = nonlinear::poincare(
         &x,
         y.as_ref(),
         &model,
@@ -1465,6 +1467,7 @@ fn poincare_cmd(a: PoincareArgs, ctx: &Context) -> Result<(), Failure> {
         )?;
     }
     ctx.warn(&p.warnings);
+    p.warnings.splice(0..0, angle_warnings);
     if a.json {
         return output::print_json("signal poincare", &p);
     }

@@ -297,14 +297,15 @@ impl SpeedRef {
     }
 }
 
-/// The shaft-angle model from the speed reference, with its warnings printed.
+/// The shaft-angle model from the speed reference, with its warnings (printed here; the
+/// caller adds them to its JSON `warnings`).
 pub fn angle_model(
     r: &SpeedRef,
     input: &Input,
     path: &Path,
     sig: &Signal,
     ctx: &Context,
-) -> Result<AngleModel, Failure> {
+) -> Result<(AngleModel, Vec<rotorlab_core::Warning>), Failure> {
     match (&r.keyphasor, &r.tacholess) {
         (Some(_), Some(_)) => {
             Err(anyhow!("give either --keyphasor or --tacholess, not both").into())
@@ -344,7 +345,7 @@ pub fn angle_model(
             };
             let t = Tacho::from_signal(&kp, &o)?;
             ctx.warn(&t.warnings);
-            Ok(t.angle_model()?)
+            Ok((t.angle_model()?, t.warnings))
         }
         (None, Some(range)) => {
             let (lo, hi) = match range.split_once("..") {
@@ -379,14 +380,17 @@ pub fn angle_model(
                 nfft,
                 overlap: 0.5,
             };
-            ctx.warn(&[rotorlab_core::Warning::new(
-                "no_keyphasor",
-                "tacholess speed: phases are relative to an arbitrary start, not to a mark on the shaft",
-            )]);
-            let (m, warnings) =
+            let (m, mut warnings) =
                 rotorlab_signal::order::tacholess_checked(&sig.samples, sig.fs_hz, sig.t0_s, &o)?;
+            warnings.insert(
+                0,
+                rotorlab_core::Warning::new(
+                    "no_keyphasor",
+                    "tacholess speed: phases are relative to an arbitrary start, not to a mark on the shaft",
+                ),
+            );
             ctx.warn(&warnings);
-            Ok(m)
+            Ok((m, warnings))
         }
     }
 }

@@ -74,15 +74,16 @@ fn track(
     ctx: &Context,
 ) -> Result<(PathBuf, rotorlab_signal::Signal, OrderTrack), Failure> {
     let (path, sig) = load(&a.input, ctx)?;
-    let model = angle_model(&a.speed, &a.input, &path, &sig, ctx)?;
+    let (model, angle_warnings) = angle_model(&a.speed, &a.input, &path, &sig, ctx)?;
     let o = OrderTrackOptions {
         orders: a.orders.clone(),
         samples_per_rev: a.samples_per_rev,
         revs_per_block: a.revs_per_block,
         convention: amplitude(&a.amplitude)?,
     };
-    let t = order::order_track(&sig, &model, &o)?;
+    let mut t = order::order_track(&sig, &model, &o)?;
     ctx.warn(&t.warnings);
+    t.warnings.splice(0..0, angle_warnings);
     Ok((path, sig, t))
 }
 
@@ -260,14 +261,16 @@ struct CascadeOut<'a> {
     resolution_hz: f64,
     frequency_hz: &'a [f64],
     rows: Vec<CascadeRowOut<'a>>,
+    warnings: Vec<rotorlab_core::Warning>,
 }
 
 pub fn cascade(a: CascadeArgs, ctx: &Context) -> Result<(), Failure> {
     let (path, sig) = load(&a.input, ctx)?;
-    let model = if a.speed.given() {
-        Some(angle_model(&a.speed, &a.input, &path, &sig, ctx)?)
+    let (model, warnings) = if a.speed.given() {
+        let (m, w) = angle_model(&a.speed, &a.input, &path, &sig, ctx)?;
+        (Some(m), w)
     } else {
-        None
+        (None, Vec::new())
     };
     let o = SpectrumOptions {
         window: Window::parse(&a.window).map_err(|e| anyhow!("--window: {e}"))?,
@@ -325,6 +328,7 @@ pub fn cascade(a: CascadeArgs, ctx: &Context) -> Result<(), Failure> {
                 amplitude: &r.amplitude[..m],
             })
             .collect(),
+        warnings,
     };
     if a.json {
         return output::print_json("signal cascade", &out);
