@@ -67,17 +67,7 @@ impl RawOil {
     fn read(v: &toml::Value, file: &str) -> Result<Self, BearingError> {
         match v {
             toml::Value::String(s) => Ok(RawOil::Grade(s.clone())),
-            toml::Value::Table(t) => {
-                from_table::<RawOilData>(t, file)
-                    .map(RawOil::Data)
-                    .map_err(|e| match e {
-                        BearingError::File { file, message } => BearingError::File {
-                            file,
-                            message: format!("oil: {message}"),
-                        },
-                        e => e,
-                    })
-            }
+            toml::Value::Table(t) => from_keyed_table(t, file, "oil").map(RawOil::Data),
             other => Err(BearingError::invalid(
                 format!("{file}: oil"),
                 format!(
@@ -511,6 +501,22 @@ pub(crate) fn from_table<T: serde::de::DeserializeOwned>(
             file: file.into(),
             message: e.to_string(),
         })
+}
+
+/// [`from_table`] of the sub-table under `key` (`oil = { … }`, `gas = { … }`), its errors
+/// prefixed with the key (`gas: unknown field \`gama\``).
+pub(crate) fn from_keyed_table<T: serde::de::DeserializeOwned>(
+    table: &toml::Table,
+    file: &str,
+    key: &str,
+) -> Result<T, BearingError> {
+    from_table(table, file).map_err(|e| match e {
+        BearingError::File { file, message } => BearingError::File {
+            file,
+            message: format!("{key}: {message}"),
+        },
+        e => e,
+    })
 }
 
 /// Parse a definition (TOML, or JSON when the text starts with `{`); `file` names errors.

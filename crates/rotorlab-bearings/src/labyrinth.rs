@@ -941,15 +941,9 @@ impl RawGas {
     fn read(v: &toml::Value, file: &str) -> Result<Self, BearingError> {
         match v {
             toml::Value::String(s) => Ok(RawGas::Name(s.clone())),
-            toml::Value::Table(t) => crate::file::from_table::<RawGasData>(t, file)
-                .map(RawGas::Data)
-                .map_err(|e| match e {
-                    BearingError::File { file, message } => BearingError::File {
-                        file,
-                        message: format!("gas: {message}"),
-                    },
-                    e => e,
-                }),
+            toml::Value::Table(t) => {
+                crate::file::from_keyed_table(t, file, "gas").map(RawGas::Data)
+            }
             other => Err(BearingError::invalid(
                 format!("{file}: gas"),
                 format!(

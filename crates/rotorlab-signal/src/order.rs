@@ -417,14 +417,15 @@ pub fn tacholess_checked(
             .max_by(|&i, &j| sp.amplitude[i].total_cmp(&sp.amplitude[j]))
             .expect("non-empty band");
         let p = crate::spectrum::interpolate_peak(&sp, k);
-        tk.push(t0_s + (s as f64 + n as f64 / 2.0) / fs_hz);
+        let t_mid = t0_s + (s as f64 + n as f64 / 2.0) / fs_hz;
+        tk.push(t_mid);
         fr.push(p.frequency_hz / o.order);
         band.clear();
         band.extend_from_slice(&sp.amplitude[k0..=k1]);
         let mid = band.len() / 2;
         let median = *band.select_nth_unstable_by(mid, f64::total_cmp).1;
         if !(sp.amplitude[k] > TACHOLESS_WEAK_PEAK * median) {
-            weak.push(*tk.last().expect("pushed"));
+            weak.push(t_mid);
         }
     }
     if tk.len() < 3 {
