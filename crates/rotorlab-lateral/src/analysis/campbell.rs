@@ -275,27 +275,7 @@ pub fn campbell(
     speeds: &[f64],
     opts: &CampbellOptions,
 ) -> Result<CampbellResult, LateralError> {
-    if speeds.is_empty() {
-        return Err(LateralError::invalid("speeds", "no speeds given"));
-    }
-    if let Some(s) = speeds.iter().find(|s| !s.is_finite() || **s < 0.0) {
-        return Err(LateralError::invalid(
-            "speeds",
-            format!("speed {s} rad/s is not a finite non-negative speed"),
-        ));
-    }
-    for w in speeds.windows(2) {
-        if w[1] <= w[0] {
-            return Err(LateralError::invalid(
-                "speeds",
-                format!(
-                    "speeds must be strictly increasing, but {:.3} rpm follows {:.3} rpm",
-                    rad_s_to_rpm(w[1]),
-                    rad_s_to_rpm(w[0])
-                ),
-            ));
-        }
-    }
+    super::response::check_speeds(speeds)?;
     if opts.n_modes == 0 {
         return Err(LateralError::invalid(
             "modes",
