@@ -483,10 +483,29 @@ where
     F: Fn(f64) -> Result<OperatingPoint, BearingError> + Sync,
 {
     use rayon::prelude::*;
+    // a calculator's result that is not finite (inputs at the edge of floating point) is an
+    // error, never a table of NaN
+    let checked = |s: f64| {
+        let p = f(s)?;
+        let finite = |m: &[[f64; 2]; 2]| m.iter().flatten().all(|v| v.is_finite());
+        if finite(&p.k) && finite(&p.c) && finite(&p.m) {
+            Ok(p)
+        } else {
+            Err(BearingError::invalid(
+                "coefficients",
+                format!(
+                    "the coefficients at {} rpm are not finite numbers (K {:?}, C {:?}): the inputs are outside the range the calculator handles",
+                    crate::num(crate::clean_rpm(s * 30.0 / std::f64::consts::PI)),
+                    p.k,
+                    p.c
+                ),
+            ))
+        }
+    };
     if parallel {
-        speeds.par_iter().map(|s| f(*s)).collect()
+        speeds.par_iter().map(|s| checked(*s)).collect()
     } else {
-        speeds.iter().map(|s| f(*s)).collect()
+        speeds.iter().map(|s| checked(*s)).collect()
     }
 }
 

@@ -148,6 +148,10 @@ pub struct RollingBearing {
     pub cage_angle_rad: f64,
 }
 
+/// The largest Young's modulus accepted, Pa (10 TPa: above any bearing material; diamond is
+/// ~1.2 TPa). Larger values are input slips (GPa for Pa) and overflow the Hertz constants.
+pub const MAX_YOUNGS_MODULUS: f64 = 1e13;
+
 impl RollingBearing {
     /// A deep-groove ball bearing (α = 0, no clearance, steel, β default, Hertz model).
     pub fn ball(z: usize, d: f64, d_m: f64, curvature: [f64; 2]) -> Self {
@@ -233,6 +237,26 @@ impl RollingBearing {
                 format!(
                     "{} m: the diametral clearance must be >= 0 (preload is not modelled)",
                     crate::num(self.clearance_m)
+                ),
+            ));
+        }
+        if self.clearance_m >= d {
+            return Err(BearingError::invalid(
+                "clearance",
+                format!(
+                    "{} m: a diametral clearance as large as the rolling element ({} m) leaves the element loose; bearing clearances are micrometres",
+                    crate::num(self.clearance_m),
+                    crate::num(d)
+                ),
+            ));
+        }
+        if self.youngs_modulus_pa > MAX_YOUNGS_MODULUS {
+            return Err(BearingError::invalid(
+                "youngs_modulus",
+                format!(
+                    "{} Pa is above {} Pa: no bearing material is that stiff (steel 208 GPa, silicon nitride 310 GPa, diamond ~1.2 TPa)",
+                    crate::num(self.youngs_modulus_pa),
+                    crate::num(MAX_YOUNGS_MODULUS)
                 ),
             ));
         }

@@ -462,6 +462,18 @@ fn rolling_bad_input() {
     let mut b = ball_6205();
     b.clearance_m = -1e-6;
     assert_eq!(field(&b, 100.0), "clearance");
+    // a clearance as large as the ball (fuzzing: 1e30 um gave a table of NaN) and a modulus
+    // beyond any material (1e30 GPa, the same) are refused
+    let mut b = ball_6205();
+    b.clearance_m = b.element_diameter_m;
+    assert_eq!(field(&b, 100.0), "clearance");
+    b.clearance_m = 1e24;
+    assert_eq!(field(&b, 100.0), "clearance");
+    let mut b = ball_6205();
+    b.youngs_modulus_pa = 1e39;
+    assert_eq!(field(&b, 100.0), "youngs_modulus");
+    b.youngs_modulus_pa = 1.2e12; // diamond: accepted
+    assert!(b.solve(100.0, 0.0, &frame).is_ok());
     let mut b = ball_6205();
     b.curvature = Some([0.5, 0.52]);
     assert_eq!(field(&b, 100.0), "curvature");

@@ -111,8 +111,20 @@ pub fn check_fs(what: &str, fs_hz: f64) -> Result<()> {
             detail: format!("sample rate {fs_hz} Hz is not a positive finite number"),
         });
     }
+    if fs_hz > MAX_SAMPLE_RATE_HZ {
+        return Err(SignalError::SampleRate {
+            what: what.to_string(),
+            detail: format!(
+                "sample rate {fs_hz:e} Hz is above {MAX_SAMPLE_RATE_HZ:e} Hz (1 GHz): no vibration acquisition samples that fast; check the unit (Hz, kHz)"
+            ),
+        });
+    }
     Ok(())
 }
+
+/// The largest sample rate accepted, Hz (1 GHz; vibration acquisition runs up to a few MHz).
+/// Larger values are input slips, and their line spacings leave every band empty.
+pub const MAX_SAMPLE_RATE_HZ: f64 = 1e9;
 
 /// The first NaN or infinite sample of `x`, as an error naming its index and time.
 pub fn check_finite(name: &str, x: &[f64], fs_hz: f64, t0_s: f64) -> Result<()> {

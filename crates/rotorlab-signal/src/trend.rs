@@ -360,12 +360,24 @@ fn band_rms(q: &QuantitySpec, sig: &Signal, to: &EngUnit) -> Result<(f64, Vec<Wa
     }
     let unit = sig.meta.unit.si_factor / to.si_factor;
     let mut ms = 0.0;
+    let mut lines = 0;
     for (f, a) in s.frequency_hz.iter().zip(&s.amplitude).skip(1) {
         if *f < lo || *f > hi || *f >= nyq {
             continue;
         }
         let c = unit * (2.0 * PI * f).powi(-m);
         ms += (a * c).powi(2);
+        lines += 1;
+    }
+    if lines == 0 {
+        // a band between two lines (or above fs/2) has no level: 0 would read as "quiet"
+        return Err(SignalError::invalid(
+            format!("quantity '{}'", q.name),
+            format!(
+                "the band {lo} .. {hi} Hz holds no spectral line of '{}' (lines every {} Hz up to fs/2 = {nyq} Hz): check fs or widen the band",
+                sig.meta.name, s.resolution_hz
+            ),
+        ));
     }
     Ok((ms.sqrt(), warnings))
 }
@@ -417,7 +429,7 @@ fn time_stats(q: &QuantitySpec, sig: &Signal, to: Option<&EngUnit>) -> Result<f6
             ),
         )
     };
-    Ok(match q.kind {
+    let value = match q.kind {
         QuantityKind::Peak => peak,
         QuantityKind::PeakToPeak => hi - lo,
         QuantityKind::CrestFactor => {
@@ -433,7 +445,20 @@ fn time_stats(q: &QuantitySpec, sig: &Signal, to: Option<&EngUnit>) -> Result<f6
             m4 / (m2 * m2)
         }
         _ => unreachable!("time-domain kinds only"),
-    })
+    };
+    if !value.is_finite() {
+        return Err(SignalError::invalid(
+            format!("quantity '{}'", q.name),
+            format!(
+                "the {} of channel '{}' is not a finite number (band {:?} Hz at fs = {} Hz): check fs and the band",
+                q.kind.label(),
+                sig.meta.name,
+                q.band_hz,
+                sig.fs_hz
+            ),
+        ));
+    }
+    Ok(value)
 }
 
 /// The nX vector (0-pk, channel unit) and the mean speed, rpm.

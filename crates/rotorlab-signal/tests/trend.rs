@@ -158,6 +158,19 @@ fn band_rms_against_tones() {
     assert!((mv2.value / vel_want - 1.0).abs() < 1e-3, "{}", mv2.value);
     let ma2 = measure(&a, &vel, &SpeedSource::None).unwrap();
     assert!((ma2.value / acc_want - 1.0).abs() < 1e-3, "{}", ma2.value);
+    // a band between two lines has no level (fuzzing: fs = 1e30 Hz gave 0 mm/s, read as
+    // quiet): with 4096-sample frames at 10 240 Hz the lines lie every 2.5 Hz, so 101..102 Hz
+    // holds none
+    let mut narrow = QuantitySpec::new(QuantityKind::AccelerationRms);
+    narrow.band_hz = Some((101.0, 102.0));
+    narrow.nfft = Some(4096);
+    let e = measure(&narrow, &acc, &SpeedSource::None).unwrap_err();
+    assert!(e.to_string().contains("holds no spectral line"), "{e}");
+    narrow.band_hz = Some((101.0, 103.0));
+    assert!(measure(&narrow, &acc, &SpeedSource::None).is_ok());
+    // a sample rate beyond any acquisition system is refused where the signal is made
+    let e = Signal::new("x", vec![0.0; 8], 1e30, EngUnit::parse("g").unwrap()).unwrap_err();
+    assert!(e.to_string().contains("above 1e9 Hz"), "{e}");
     // a displacement unit for a velocity quantity is refused
     v.unit = Some(EngUnit::parse("um").unwrap());
     let e = measure(&v, &acc, &SpeedSource::None).unwrap_err();
