@@ -1782,6 +1782,38 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
             )?;
             (mass, ip, it)
         };
+        // beyond any machine by orders of magnitude: a unit slip, and the eigenproblem of a
+        // 1e30 kg disk on a 100 kg shaft has no significant digit left (fuzzing: such a model
+        // took minutes in dense fallbacks and gave 0 Hz modes)
+        for (v, limit, key, what) in [
+            (
+                mass,
+                MAX_DISK_MASS,
+                if geometry { "width" } else { "mass" },
+                "mass, kg",
+            ),
+            (
+                ip,
+                MAX_DISK_INERTIA,
+                if geometry { "od" } else { "ip" },
+                "polar inertia, kg*m^2",
+            ),
+            (
+                it,
+                MAX_DISK_INERTIA,
+                if geometry { "od" } else { "it" },
+                "transverse inertia, kg*m^2",
+            ),
+        ] {
+            if v > limit {
+                return Err(ctx.err(
+                    &format!("{f}.{key}"),
+                    format!(
+                        "the disk's {what} is {v:e}, above {limit:e}: no rotor is that heavy (the largest turbine-generator rotors weigh about 300 t); check the units"
+                    ),
+                ));
+            }
+        }
         disks.push(Disk {
             name: d.name.clone().unwrap_or_else(|| format!("disk {i}")),
             node,
@@ -2171,6 +2203,12 @@ fn plausibility(
     }
     w
 }
+
+/// The largest disk mass accepted, kg (10 000 t: 30 times the heaviest turbine-generator
+/// rotor). Above it the model is refused as a unit slip.
+pub const MAX_DISK_MASS: f64 = 1e7;
+/// The largest disk polar or transverse inertia accepted, kg·m².
+pub const MAX_DISK_INERTIA: f64 = 1e8;
 
 /// [`plausibility`]: an outer diameter above this (m) is warned about.
 pub const PLAUSIBLE_MAX_DIAMETER: f64 = 10.0;

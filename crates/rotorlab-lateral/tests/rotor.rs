@@ -268,6 +268,30 @@ fn bad_input_gives_clear_errors() {
         e.contains("unknown material 'unobtainium'") && e.contains("steel"),
         "{e}"
     );
+    // a disk beyond any machine (a unit slip; fuzzing: 1e30 kg took minutes and gave 0 Hz)
+    let e = err(&format!(
+        "{GOOD_SHAFT}[[disks]]\nz = \"0.5 m\"\nmass = \"1e30 kg\"\n"
+    ));
+    assert!(
+        e.contains("disks[0].mass") && e.contains("above 1e7"),
+        "{e}"
+    );
+    let e = err(&format!(
+        "{GOOD_SHAFT}[[disks]]\nz = \"0.5 m\"\nmass = \"8 kg\"\nit = \"1e30 kg*m^2\"\n"
+    ));
+    assert!(e.contains("disks[0].it"), "{e}");
+    let e = err(&format!(
+        "{GOOD_SHAFT}[[disks]]\nz = \"0.5 m\"\nod = \"380 mm\"\nwidth = \"1e30 mm\"\nmaterial = \"steel\"\n"
+    ));
+    assert!(e.contains("disks[0].width"), "{e}");
+    // a 300 t generator rotor's worth on one disk is accepted
+    assert!(
+        parse(
+            &format!("{GOOD_SHAFT}[[disks]]\nz = \"0.5 m\"\nmass = \"300 t\"\n"),
+            "ok.toml"
+        )
+        .is_ok()
+    );
     // bearing on a node that does not exist
     let e = err(&format!(
         "{GOOD_SHAFT}[[bearings]]\nnode = 70\nk = \"1 MN/m\"\n"
