@@ -2131,6 +2131,8 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         None => Design::default(),
         Some(d) => design(&ctx, d, &node_at, &nodes_z)?,
     };
+    let mut warnings = plausibility(&sections, &elements_ref, total, file);
+    warnings.extend(single_support_plane(&connections, &nodes_z, file));
     Ok(RotorModel {
         name: raw.name.clone().unwrap_or_else(|| {
             std::path::Path::new(file)
@@ -2147,9 +2149,39 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         damping,
         analysis,
         design,
+        warnings,
         bearing_files,
-        warnings: plausibility(&sections, &elements_ref, total, file),
     })
+}
+
+/// Bearings and seals carry forces only (two translational DOFs), so a rotor whose bearings
+/// and seals all sit at one axial position can pivot about it: warning `single_support_plane`.
+fn single_support_plane(
+    connections: &[Connection],
+    nodes_z: &[f64],
+    file: &str,
+) -> Option<rotorlab_core::Warning> {
+    let mut at = connections
+        .iter()
+        .filter(|c| matches!(c.kind, ConnectionKind::Bearing | ConnectionKind::Seal))
+        .map(|c| c.node);
+    let first = at.next()?;
+    let count = 1 + at.clone().count();
+    if at.any(|n| n != first) {
+        return None;
+    }
+    let z = nodes_z.get(first).copied().unwrap_or(f64::NAN);
+    let what = if count == 1 {
+        format!("the only bearing sits at z = {z} m")
+    } else {
+        format!("all {count} bearings and seals sit at z = {z} m")
+    };
+    Some(rotorlab_core::Warning::new(
+        "single_support_plane",
+        format!(
+            "{file}: {what}; bearings carry forces, not moments, so the rotor can pivot about that point (a rigid-body tilting mode near 0 Hz): check the bearings' z"
+        ),
+    ))
 }
 
 /// Geometry that is valid but almost certainly a unit slip (a bare number is metres:

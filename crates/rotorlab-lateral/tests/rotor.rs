@@ -838,3 +838,58 @@ fn implausible_geometry_is_warned_about() {
     assert!(w[0].contains("500 of 500 elements"), "{w:?}");
     assert!(mesh("2.5 mm").is_empty());
 }
+
+/// Bearings carry forces only, so bearings at one axial position leave the rotor free to
+/// pivot about it: `single_support_plane` (fuzzing: the magnetic-bearing example with both
+/// bearings moved to z = 0 gave a 2.6 Hz "mode" and a Campbell run of a minute without a word
+/// on the cause). The pivot is a zero-frequency mode of K: the undamped first frequency of two
+/// 10 MN/m bearings at z = 0 is 0 Hz (to 1e-3 Hz; against 1 Hz-scale elastic modes), and
+/// bearings at both ends give no warning.
+#[test]
+fn bearings_in_one_plane_are_warned_about() {
+    let model = |z2: &str| {
+        parse(
+            &format!(
+                "{GOOD_SHAFT}[[bearings]]\nz = \"0 m\"\nk = \"10 MN/m\"\n[[bearings]]\nz = \"{z2}\"\nk = \"10 MN/m\"\n"
+            ),
+            "p.toml",
+        )
+        .unwrap()
+    };
+    let codes = |m: &rotorlab_lateral::model::RotorModel| -> Vec<String> {
+        m.warnings.iter().map(|w| w.code.clone()).collect()
+    };
+    assert!(codes(&model("1 m")).is_empty());
+    let one = model("0 m");
+    assert_eq!(codes(&one), ["single_support_plane"]);
+    assert!(
+        one.warnings[0]
+            .message
+            .contains("all 2 bearings and seals sit at z = 0 m"),
+        "{}",
+        one.warnings[0].message
+    );
+    let r = modal(
+        &one,
+        0.0,
+        &ModalOptions {
+            n_modes: 4,
+            undamped: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let und = r.undamped_natural_frequencies_hz.unwrap();
+    assert!(und[0].abs() < 1e-3, "{und:?}");
+    let single = parse(
+        &format!("{GOOD_SHAFT}[[bearings]]\nz = \"0.5 m\"\nk = \"10 MN/m\"\n"),
+        "p.toml",
+    )
+    .unwrap();
+    assert_eq!(codes(&single), ["single_support_plane"]);
+    assert!(
+        single.warnings[0]
+            .message
+            .contains("the only bearing sits at z = 0.5 m")
+    );
+}
