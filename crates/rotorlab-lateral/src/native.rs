@@ -1430,6 +1430,22 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
                 return Err(ctx.err(&f, "missing the shear modulus 'G' or Poisson's ratio 'nu'"));
             }
         };
+        // beyond any material by orders of magnitude (diamond: E ~1.2 TPa; osmium 22 590
+        // kg/m^3): a unit slip, and the eigenproblem loses every digit (fuzzing: E = 1e30 GPa)
+        for (v, limit, key, what) in [
+            (e, MAX_MODULUS, "E", "Young's modulus, Pa"),
+            (g, MAX_MODULUS, "G", "shear modulus, Pa"),
+            (density, MAX_DENSITY, "density", "density, kg/m^3"),
+        ] {
+            if v > limit {
+                return Err(ctx.err(
+                    &format!("{f}.{key}"),
+                    format!(
+                        "the {what} is {v:e}, above {limit:e}: no material comes near (steel 211 GPa, 7810 kg/m^3); check the units"
+                    ),
+                ));
+            }
+        }
         if materials.contains_key(&m.name.to_ascii_lowercase()) {
             return Err(ctx.err(
                 &format!("{f}.name"),
@@ -2235,6 +2251,11 @@ fn plausibility(
     }
     w
 }
+
+/// The largest Young's or shear modulus of a material accepted, Pa (10 TPa; diamond ~1.2 TPa).
+pub const MAX_MODULUS: f64 = 1e13;
+/// The largest material density accepted, kg/m³ (1e5; osmium, the densest metal, 22 590).
+pub const MAX_DENSITY: f64 = 1e5;
 
 /// The largest disk mass accepted, kg (10 000 t: 30 times the heaviest turbine-generator
 /// rotor). Above it the model is refused as a unit slip.

@@ -284,6 +284,18 @@ fn bad_input_gives_clear_errors() {
         "{GOOD_SHAFT}[[disks]]\nz = \"0.5 m\"\nod = \"380 mm\"\nwidth = \"1e30 mm\"\nmaterial = \"steel\"\n"
     ));
     assert!(e.contains("disks[0].width"), "{e}");
+    // a material beyond any (fuzzing: E = 1e30 GPa ran for 20 s and gave mode jumps)
+    let e = err(
+        "[[materials]]\nname = \"x\"\nE = \"1e30 GPa\"\nnu = 0.3\ndensity = \"7800 kg/m^3\"\n[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"x\"\n",
+    );
+    assert!(
+        e.contains("materials[0].E") && e.contains("above 1e13"),
+        "{e}"
+    );
+    let e = err(
+        "[[materials]]\nname = \"x\"\nE = \"200 GPa\"\nnu = 0.3\ndensity = \"7800 t/m^3\"\n[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"x\"\n",
+    );
+    assert!(e.contains("materials[0].density"), "{e}");
     // a 300 t generator rotor's worth on one disk is accepted
     assert!(
         parse(
