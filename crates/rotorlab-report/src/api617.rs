@@ -292,7 +292,7 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
         }
         let _ = writeln!(s, "\n| item | value | criterion |\n|---|---|---|");
         let _ = writeln!(s, "| Q_A | {:.1} N/m | |", l.qa_n_m);
-        let _ = writeln!(s, "| Q_0 | {} N/m | |", opt(l.sweep.q0_n_m, 1));
+        let _ = writeln!(s, "| Q_0 | {} | |", l.sweep.q0_text(1));
         let _ = writeln!(
             s,
             "| Q_0 / Q_A | {} | ≥ 2: {} |",

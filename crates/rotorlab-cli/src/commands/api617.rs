@@ -158,8 +158,11 @@ fn print_report(r: &Api617Result) {
         }
         println!("  Q_A = {:.1} N/m applied {}", l.qa_n_m, l.placement_rule);
         println!(
-            "  Q_0 = {} N/m, Q_0/Q_A = {} (>= 2: {}), log dec at Q_A = {:.4} (>= 0.1: {})",
-            opt(l.sweep.q0_n_m, 1),
+            "  Q_0 {}, Q_0/Q_A = {} (>= 2: {}), log dec at Q_A = {:.4} (>= 0.1: {})",
+            match l.sweep.q0_n_m {
+                Some(_) => format!("= {}", l.sweep.q0_text(1)),
+                None => l.sweep.q0_text(1),
+            },
             opt(l.criteria.q_ratio, 3),
             yes(l.criteria.q_ratio_pass),
             l.criteria.log_dec_at_qa,

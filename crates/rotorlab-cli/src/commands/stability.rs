@@ -161,14 +161,7 @@ fn print_sweep(s: &CrossCouplingSweep) {
     }
     match s.q0_n_m {
         Some(q0) => println!("Q_0 = {q0:.5e} N/m (log dec = 0)"),
-        None if s.log_dec.first().is_some_and(|d| *d <= 1e-9) => println!(
-            "the mode is not damped at the start of the sweep (log dec {:.3e}): Q_0 is at or below it",
-            s.log_dec[0]
-        ),
-        None => println!(
-            "Q_0 is beyond the swept range (stable up to {:.4e} N/m)",
-            s.q_n_m.last().copied().unwrap_or(0.0)
-        ),
+        None => println!("Q_0 {}", s.q0_text(1)),
     }
 }
 

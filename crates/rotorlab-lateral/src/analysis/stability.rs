@@ -201,14 +201,34 @@ pub struct CrossCouplingSweep {
     pub log_dec: Vec<f64>,
     /// its damped natural frequency per point, Hz
     pub frequency_hz: Vec<f64>,
-    /// the Q where the log decrement is zero, N/m (`None`: stable over the whole sweep, or
-    /// unstable from its start)
+    /// its whirl per point (orbit measure over the shaft nodes, as in the modal analysis)
+    pub whirl: Vec<Option<Whirl>>,
+    /// the Q where the log decrement is zero, N/m (`None`: stable over the whole sweep — see
+    /// `q0_beyond_sweep` —, unstable from its start, or not determined — see `q0_ambiguous`)
     pub q0_n_m: Option<f64>,
+    /// the tracked mode is stable at every Q of the sweep and tracked continuously: Q_0 is
+    /// larger than the last Q
+    pub q0_beyond_sweep: bool,
+    /// Q_0 could not be determined: the tracking jumped (no eigenvector continuity even after
+    /// subdividing the Q step) before or at the zero crossing, so the crossing may belong to
+    /// another mode
+    pub q0_ambiguous: bool,
+    /// the first forward mode was followed by eigenvector continuity over the whole sweep
+    pub tracking_continuous: bool,
+    /// Q steps `[from, to]` (N/m) over which the tracking jumped
+    pub tracking_jumps_n_m: Vec<[f64; 2]>,
     /// whether the root search for `q0_n_m` converged
     pub converged: bool,
     /// warnings
     pub warnings: Vec<Warning>,
 }
+
+/// MAC from which one Q step is taken as continuous without subdividing it.
+const MAC_CONTINUOUS: f64 = 0.9;
+/// MAC below which a step that cannot be subdivided further is a tracking jump.
+const MAC_JUMP: f64 = 0.8;
+/// A Q step is halved at most this many times (1/64 of the step) to restore continuity.
+const MAX_SUBDIVISION: usize = 6;
 
 struct QProblem<'a> {
     asm: Assembly,
@@ -220,9 +240,95 @@ struct QProblem<'a> {
     n_roots: usize,
 }
 
+/// One oscillating root at some Q with its whirl.
+#[derive(Clone)]
+struct Root {
+    pair: EigenPair,
+    whirl: Option<Whirl>,
+    /// precession measure `Σ(|x+iy|² − |x−iy|²)/Σ(|x+iy|² + |x−iy|²)` over the shaft nodes:
+    /// +1 pure forward, −1 pure backward
+    forward: f64,
+    /// the other eigenvector of a repeated root (isotropic rotor without gyroscopic coupling):
+    /// the eigenspace then holds both the forward and the backward circular mode
+    twin: Option<Vec<c64>>,
+}
+
+fn forward_measure(model: &RotorModel, v: &[c64]) -> f64 {
+    let i = c64::new(0.0, 1.0);
+    let (mut num, mut den) = (0.0, 0.0);
+    for n in 0..model.n_shaft_nodes() {
+        let (x, y) = (v[4 * n], v[4 * n + 1]);
+        let (f, b) = ((x + i * y).norm_sqr(), (x - i * y).norm_sqr());
+        num += f - b;
+        den += f + b;
+    }
+    if den > 0.0 { num / den } else { 0.0 }
+}
+
+/// MAC of `u` with the plane spanned by `a` and `b` (1 when `u` lies in it).
+fn plane_mac(a: &[c64], b: &[c64], u: &[c64]) -> f64 {
+    let dot = |p: &[c64], q: &[c64]| -> c64 { p.iter().zip(q).map(|(x, y)| x.conj() * y).sum() };
+    let na = dot(a, a).re.sqrt();
+    if na == 0.0 {
+        return mac(b, u);
+    }
+    let e1: Vec<c64> = a.iter().map(|x| x / na).collect();
+    let p = dot(&e1, b);
+    let r: Vec<c64> = b.iter().zip(&e1).map(|(y, e)| y - p * e).collect();
+    let nr = dot(&r, &r).re.sqrt();
+    let uu = dot(u, u).re;
+    if uu == 0.0 {
+        return 0.0;
+    }
+    let mut s = dot(&e1, u).norm_sqr();
+    if nr > 1e-8 * na {
+        let e2: Vec<c64> = r.iter().map(|x| x / nr).collect();
+        s += dot(&e2, u).norm_sqr();
+    }
+    s / uu
+}
+
+/// Eigenvector continuity of `c` with `prev` (a repeated root compares with its plane).
+fn continuity(prev: &Root, c: &Root) -> f64 {
+    match (&prev.twin, &c.twin) {
+        (Some(t), _) => plane_mac(&prev.pair.vector, t, &c.pair.vector),
+        (None, Some(t)) => plane_mac(&c.pair.vector, t, &prev.pair.vector),
+        (None, None) => mac(&prev.pair.vector, &c.pair.vector),
+    }
+}
+
+/// The root at the next Q continuing `prev`, and its continuity. After a repeated root only
+/// forward-precessing roots are candidates (both circular modes lie in the repeated plane).
+fn follow(prev: &Root, cands: &[Root]) -> Option<(Root, f64)> {
+    let pool: Vec<&Root> = if prev.twin.is_some() {
+        let f: Vec<&Root> = cands.iter().filter(|c| c.forward > 0.0).collect();
+        if f.is_empty() {
+            cands.iter().collect()
+        } else {
+            f
+        }
+    } else {
+        cands.iter().collect()
+    };
+    pool.into_iter()
+        .map(|c| (c.clone(), continuity(prev, c)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// One point of the tracked line (requested or inserted by subdivision).
+struct Link {
+    q: f64,
+    root: Root,
+    /// continuous with the previous point
+    continuous: bool,
+    /// one of the requested Q values
+    requested: bool,
+}
+
 impl QProblem<'_> {
-    /// Non-backward oscillatory roots at total cross-coupling `q`, ascending in frequency.
-    fn candidates(&self, driver: &mut Driver, q: f64) -> Result<Vec<EigenPair>, LateralError> {
+    /// Oscillating roots (positive frequency) at total cross-coupling `q`, ascending in
+    /// frequency, with their whirl.
+    fn roots(&self, driver: &mut Driver, q: f64) -> Result<Vec<Root>, LateralError> {
         let k: Vec<f64> = self
             .k0
             .iter()
@@ -240,50 +346,91 @@ impl QProblem<'_> {
         };
         let scale = root_scale(&self.asm, &sm, &rs.pairs);
         let tol = Tolerances::default();
-        // backward modes are left out; a member of a degenerate pair (an isotropic rotor
-        // without gyroscopic coupling at Q = 0) has no defined whirl — its eigenspace holds the
-        // forward combination — so it stays whatever whirl its arbitrary basis vector shows
-        let degenerate = |p: &EigenPair| {
-            rs.pairs
-                .iter()
-                .filter(|o| (o.lambda - p.lambda).norm() <= 1e-8 * p.lambda.norm())
-                .count()
-                > 1
-        };
-        let mut v: Vec<EigenPair> = rs
+        let mut v: Vec<Root> = rs
             .pairs
             .iter()
-            .filter(|p| classify(p.lambda, scale, &tol).is_oscillatory())
-            .filter(|p| {
-                degenerate(p) || vector_whirl(self.model, &p.vector) != Some(Whirl::Backward)
+            .filter(|p| p.lambda.im > 0.0 && classify(p.lambda, scale, &tol).is_oscillatory())
+            .map(|p| {
+                let twin = rs
+                    .pairs
+                    .iter()
+                    .find(|o| {
+                        !std::ptr::eq(*o, p)
+                            && (o.lambda - p.lambda).norm() <= 1e-8 * p.lambda.norm()
+                    })
+                    .map(|o| o.vector.clone());
+                Root {
+                    whirl: vector_whirl(self.model, &p.vector),
+                    forward: forward_measure(self.model, &p.vector),
+                    pair: p.clone(),
+                    twin,
+                }
             })
-            .cloned()
             .collect();
-        v.sort_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im));
+        v.sort_by(|a, b| a.pair.lambda.im.total_cmp(&b.pair.lambda.im));
         Ok(v)
+    }
+
+    /// Follow `prev` (at `qa`) to `qb`, halving the step while the continuity is below
+    /// [`MAC_CONTINUOUS`]; the points reached are appended to `chain` (the last one at `qb`).
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &self,
+        driver: &mut Driver,
+        prev: &Root,
+        qa: f64,
+        qb: f64,
+        depth: usize,
+        requested: bool,
+        chain: &mut Vec<Link>,
+    ) -> Result<(), LateralError> {
+        let cands = self.roots(driver, qb)?;
+        let (best, score) = follow(prev, &cands).ok_or_else(|| {
+            LateralError::invalid(
+                "cross-coupling sweep",
+                format!("no oscillating mode found at Q = {qb:.4e} N/m"),
+            )
+        })?;
+        if score >= MAC_CONTINUOUS || depth >= MAX_SUBDIVISION {
+            chain.push(Link {
+                q: qb,
+                root: best,
+                continuous: score >= MAC_JUMP,
+                requested,
+            });
+            return Ok(());
+        }
+        let qm = 0.5 * (qa + qb);
+        self.step(driver, prev, qa, qm, depth + 1, false, chain)?;
+        let mid = chain.last().expect("just pushed").root.clone();
+        self.step(driver, &mid, qm, qb, depth + 1, requested, chain)
     }
 }
 
-fn pick(cands: &[EigenPair], refs: &[&[c64]]) -> Option<EigenPair> {
-    if refs.is_empty() {
-        return cands.first().cloned();
-    }
+/// The first forward mode at the start of the sweep: the lowest oscillating root whose every
+/// significant shaft node whirls forward (the rule of the modal analysis and of the API
+/// complete-model line), or a member of a repeated pair (its plane holds the forward circular
+/// mode). `None` when no root is purely forward; the caller then falls back on the lowest
+/// root that precesses forward on balance.
+fn first_forward(cands: &[Root]) -> Option<Root> {
     cands
         .iter()
-        .max_by(|a, b| {
-            let ma = refs.iter().map(|r| mac(&a.vector, r)).fold(0.0, f64::max);
-            let mb = refs.iter().map(|r| mac(&b.vector, r)).fold(0.0, f64::max);
-            ma.total_cmp(&mb)
-        })
+        .find(|c| c.whirl == Some(Whirl::Forward) || c.twin.is_some())
         .cloned()
 }
 
 /// Sweep a cross-coupled stiffness `Q` (total, N/m, increasing from ≥ 0) applied at
-/// `placement` with the rotor at `speed` (rad/s): log decrement of the first forward mode
-/// (the lowest oscillating root that does not whirl backward, tracked by MAC from one Q to
-/// the next) and `Q_0` where it is zero, by root-finding between the bracketing points.
-/// Seals and existing cross-coupling elements are kept; remove them from the model for an API
-/// Level I screen.
+/// `placement` with the rotor at `speed` (rad/s): log decrement of the first forward mode and
+/// `Q_0` where it is zero.
+///
+/// The mode is chosen at the first Q as the lowest oscillating root whose shaft nodes all
+/// whirl forward (the orbit measure of the modal analysis), then followed from one Q to the
+/// next by eigenvector continuity (MAC), whatever its whirl becomes; a step whose MAC is below
+/// 0.9 is halved (up to 6 times) until it is continuous, and a step that stays below 0.8 is
+/// a tracking jump (warning `tracking_ambiguous`). `Q_0` is searched (Brent) only on a
+/// continuous step where the log decrement changes sign, with no jump before it; otherwise it
+/// is not reported (`q0_ambiguous`, warning `q0_ambiguous`). Seals and existing
+/// cross-coupling elements are kept; remove them from the model for an API Level I screen.
 pub fn cross_coupling_sweep(
     model: &RotorModel,
     speed: f64,
@@ -359,80 +506,77 @@ pub fn cross_coupling_sweep(
         n_roots: 16,
     };
     let mut driver = Driver::new(&prob.asm, method)?;
-    let mut tracked: Vec<EigenPair> = Vec::with_capacity(q_values.len());
-    let mut last_cands: Vec<EigenPair> = Vec::new();
-    for &q in q_values {
-        let cands = prob.candidates(&mut driver, q)?;
-        let refs: Vec<&[c64]> = tracked
-            .last()
-            .map(|p| vec![p.vector.as_slice()])
-            .unwrap_or_default();
-        let p = pick(&cands, &refs).ok_or_else(|| {
-            LateralError::invalid(
-                "cross-coupling sweep",
-                format!("no forward oscillating mode found at Q = {q:.4e} N/m"),
-            )
-        })?;
-        if let Some(prev) = tracked.last() {
-            let mv = mac(&p.vector, &prev.vector);
-            // a repeated pair (isotropic rotor without Q) has an arbitrary basis
-            let repeated = last_cands
+    // the first forward mode at the first Q
+    let cands = prob.roots(&mut driver, q_values[0])?;
+    let start = match first_forward(&cands) {
+        Some(r) => r,
+        None => {
+            let r = cands
                 .iter()
-                .filter(|c| (c.lambda - prev.lambda).norm() <= 1e-8 * prev.lambda.norm())
-                .count()
-                > 1;
-            if mv < 0.8 && !repeated {
-                warnings.push(Warning::new(
-                    "tracking_ambiguous",
-                    format!("first forward mode: weak continuity at Q = {q:.4e} N/m (MAC {mv:.2}); refine the Q steps"),
-                ));
-            }
-        }
-        tracked.push(p);
-        last_cands = cands;
-    }
-    let log_dec: Vec<f64> = tracked
-        .iter()
-        .map(|p| p.log_dec().unwrap_or(f64::NAN))
-        .collect();
-    let frequency_hz = tracked.iter().map(|p| rad_s_to_hz(p.lambda.im)).collect();
-    let mut q0 = None;
-    let mut converged = true;
-    if let Some(s) = (0..q_values.len() - 1)
-        .find(|&s| tracked[s].lambda.re < 0.0 && tracked[s + 1].lambda.re >= 0.0)
-    {
-        let va = tracked[s].vector.clone();
-        let vb = tracked[s + 1].vector.clone();
-        let mut drv = driver.clone();
-        let mut eval = |q: f64| -> Result<f64, rotorlab_core::CoreError> {
-            let cands = prob
-                .candidates(&mut drv, q)
-                .map_err(|e| rotorlab_core::CoreError::invalid("Q_0 search", e.to_string()))?;
-            let p = pick(&cands, &[va.as_slice(), vb.as_slice()]).ok_or_else(|| {
-                rotorlab_core::CoreError::invalid("Q_0 search", "no forward mode")
-            })?;
-            Ok(p.lambda.re)
-        };
-        let (a, b) = (q_values[s], q_values[s + 1]);
-        let r = brent(
-            &mut eval,
-            a,
-            b,
-            tracked[s].lambda.re,
-            tracked[s + 1].lambda.re,
-            1e-10 * b,
-            60,
-        )
-        .map_err(|e| LateralError::analysis("Q_0 search", e))?;
-        q0 = Some(r.x);
-        converged = r.converged;
-        if !converged {
+                .find(|c| c.forward > 0.0)
+                .cloned()
+                .ok_or_else(|| {
+                    LateralError::invalid(
+                        "cross-coupling sweep",
+                        format!(
+                            "no forward oscillating mode found at Q = {:.4e} N/m",
+                            q_values[0]
+                        ),
+                    )
+                })?;
             warnings.push(Warning::new(
-                "q0_unconverged",
-                "the search for Q_0 did not converge",
+                "q_sweep_mixed_start",
+                format!(
+                    "no mode whirls forward at every shaft node at Q = {:.4e} N/m: the sweep follows the lowest mode that precesses forward on balance ({:.4} Hz, whirl {})",
+                    q_values[0],
+                    rad_s_to_hz(r.pair.lambda.im),
+                    r.whirl.map_or("undefined", |w| w.as_str())
+                ),
+            ));
+            r
+        }
+    };
+    let mut chain = vec![Link {
+        q: q_values[0],
+        root: start,
+        continuous: true,
+        requested: true,
+    }];
+    for w in q_values.windows(2) {
+        let prev = chain.last().expect("non-empty").root.clone();
+        prob.step(&mut driver, &prev, w[0], w[1], 0, true, &mut chain)?;
+    }
+    let mut jumps: Vec<[f64; 2]> = Vec::new();
+    for i in 1..chain.len() {
+        if !chain[i].continuous {
+            jumps.push([chain[i - 1].q, chain[i].q]);
+            warnings.push(Warning::new(
+                "tracking_ambiguous",
+                format!(
+                    "first forward mode: no eigenvector continuity from Q = {:.4e} to {:.4e} N/m even after subdividing the step (MAC < {MAC_JUMP}); the mode may have been lost there",
+                    chain[i - 1].q, chain[i].q
+                ),
             ));
         }
-    } else if tracked[0].lambda.re >= 0.0 {
+    }
+    let req: Vec<&Link> = chain.iter().filter(|l| l.requested).collect();
+    let log_dec: Vec<f64> = req
+        .iter()
+        .map(|l| l.root.pair.log_dec().unwrap_or(f64::NAN))
+        .collect();
+    let frequency_hz = req
+        .iter()
+        .map(|l| rad_s_to_hz(l.root.pair.lambda.im))
+        .collect();
+    let whirl = req.iter().map(|l| l.root.whirl).collect();
+    let first_jump = (1..chain.len()).find(|&i| !chain[i].continuous);
+    let crossing = (0..chain.len() - 1)
+        .find(|&s| chain[s].root.pair.lambda.re < 0.0 && chain[s + 1].root.pair.lambda.re >= 0.0);
+    let mut q0 = None;
+    let mut converged = true;
+    let mut ambiguous = false;
+    let mut beyond = false;
+    if chain[0].root.pair.lambda.re >= 0.0 {
         warnings.push(Warning::new(
             "unstable_without_q",
             format!(
@@ -440,6 +584,63 @@ pub fn cross_coupling_sweep(
                 q_values[0]
             ),
         ));
+    } else {
+        match (crossing, first_jump) {
+            (Some(s), j) if j.is_none_or(|j| j > s + 1) => {
+                let (ra, rb) = (chain[s].root.clone(), chain[s + 1].root.clone());
+                let mut drv = driver.clone();
+                let mut eval = |q: f64| -> Result<f64, rotorlab_core::CoreError> {
+                    let cands = prob.roots(&mut drv, q).map_err(|e| {
+                        rotorlab_core::CoreError::invalid("Q_0 search", e.to_string())
+                    })?;
+                    let best = cands
+                        .iter()
+                        .map(|c| (c, continuity(&ra, c).max(continuity(&rb, c))))
+                        .max_by(|a, b| a.1.total_cmp(&b.1))
+                        .ok_or_else(|| {
+                            rotorlab_core::CoreError::invalid("Q_0 search", "no oscillating mode")
+                        })?;
+                    if best.1 < MAC_JUMP {
+                        return Err(rotorlab_core::CoreError::invalid(
+                            "Q_0 search",
+                            format!(
+                                "the tracked mode was lost at Q = {q:.4e} N/m (MAC {:.2})",
+                                best.1
+                            ),
+                        ));
+                    }
+                    Ok(best.0.pair.lambda.re)
+                };
+                let (a, b) = (chain[s].q, chain[s + 1].q);
+                let r = brent(
+                    &mut eval,
+                    a,
+                    b,
+                    ra.pair.lambda.re,
+                    rb.pair.lambda.re,
+                    1e-10 * b,
+                    60,
+                )
+                .map_err(|e| LateralError::analysis("Q_0 search", e))?;
+                q0 = Some(r.x);
+                converged = r.converged;
+                if !converged {
+                    warnings.push(Warning::new(
+                        "q0_unconverged",
+                        "the search for Q_0 did not converge",
+                    ));
+                }
+            }
+            (None, None) => beyond = true,
+            _ => {
+                ambiguous = true;
+                converged = false;
+                warnings.push(Warning::new(
+                    "q0_ambiguous",
+                    "Q_0 is not reported: the tracking of the first forward mode jumped before or at the zero crossing of its log decrement (see tracking_ambiguous); refine the Q steps",
+                ));
+            }
+        }
     }
     Ok(CrossCouplingSweep {
         speed_rpm: rad_s_to_rpm(speed),
@@ -447,8 +648,30 @@ pub fn cross_coupling_sweep(
         q_n_m: q_values.to_vec(),
         log_dec,
         frequency_hz,
+        whirl,
         q0_n_m: q0,
+        q0_beyond_sweep: beyond,
+        q0_ambiguous: ambiguous,
+        tracking_continuous: jumps.is_empty(),
+        tracking_jumps_n_m: jumps,
         converged,
         warnings,
     })
+}
+
+impl CrossCouplingSweep {
+    /// `Q_0` for a report: the value (N/m, `digits` decimals), `> X N/m (beyond the sweep)`,
+    /// `not determined (tracking jump)` or `<= X N/m (unstable at the start of the sweep)`.
+    pub fn q0_text(&self, digits: usize) -> String {
+        let last = self.q_n_m.last().copied().unwrap_or(0.0);
+        match self.q0_n_m {
+            Some(q) => format!("{q:.digits$} N/m"),
+            None if self.q0_beyond_sweep => format!("> {last:.4e} N/m (beyond the sweep)"),
+            None if self.q0_ambiguous => "not determined (tracking jump, see warnings)".into(),
+            None => format!(
+                "<= {:.4e} N/m (unstable at the start of the sweep)",
+                self.q_n_m.first().copied().unwrap_or(0.0)
+            ),
+        }
+    }
 }
