@@ -24,8 +24,12 @@ fn stiffness() -> (f64, f64) {
 }
 
 fn model(extra: &str) -> rotorlab_lateral::RotorModel {
+    model_z(extra, ZETA)
+}
+
+fn model_z(extra: &str, zeta: f64) -> rotorlab_lateral::RotorModel {
     let (_, k) = stiffness();
-    let c = 2.0 * ZETA * (k * M).sqrt();
+    let c = 2.0 * zeta * (k * M).sqrt();
     let text = format!(
         r#"
 name = "api jeffcott"
@@ -110,43 +114,37 @@ fn jeffcott_api_analysis_matches_closed_forms() {
     // the 1-DOF unbalance response on the same speed grid: |X| = meΩ²/|k − mΩ² + icΩ|
     let me = u_g_mm * 1e-6;
     let x = |w: f64| me * w * w / c64::new(k - M * w * w, c * w).norm();
-    let rpm = &case.speeds_rpm;
-    let disk: Vec<f64> = rpm.iter().map(|n| 2e6 * x(n * PI / 30.0)).collect();
     // bearing probes read the bearing deflection k X / (2 KB)
-    let bearing: Vec<f64> = disk.iter().map(|d| d * k / (2.0 * KB)).collect();
-    let kpk = (1..bearing.len() - 1)
-        .max_by(|a, b| bearing[*a].total_cmp(&bearing[*b]))
-        .unwrap();
-    let h = api::half_power(rpm, &bearing, kpk).unwrap();
+    let bearing_at = |n: f64| 2e6 * x(n * PI / 30.0) * k / (2.0 * KB);
     let af = case.amplification_factor.unwrap();
+    let h = closed_form_half_power(ZETA, wn);
+    // the peak and the half-power points are refined on the response (golden section and
+    // Brent to 1e-9), so the AF is that of the continuous closed form, not of the grid
     assert!(rel(af, h.af) < 1e-6, "AF {af} vs closed form {}", h.af);
-    // ≈ 1/(2ζ) (half-power on the unbalance response: O(ζ) and grid error, 3 %)
+    // ≈ 1/(2ζ) (half-power on the unbalance response: O(ζ), 3 %)
     assert!(rel(af, 1.0 / (2.0 * ZETA)) < 0.03, "{af}");
     assert!(rel(case.peak_speed_rpm.unwrap(), h.peak_speed) < 1e-6);
+    assert!(rel(case.peak_um.unwrap(), bearing_at(h.peak_speed)) < 1e-6);
     // below the minimum speed 2000 rpm: actual margin (2000 − Nc)/2000, required from AF
     let req = api::required_separation_margin(af).unwrap().unwrap();
     assert!(rel(case.required_margin_pct.unwrap(), req.below_min_speed_pct) < 1e-12);
     let actual = 100.0 * (2000.0 - h.peak_speed) / 2000.0;
     assert!(rel(case.actual_margin_pct.unwrap(), actual) < 1e-6);
     assert_eq!(case.margin_pass, actual >= req.below_min_speed_pct);
-    // A1 inside 2000–3000 rpm at the bearings, A_vl 25.4 µm, Scc bounded at 6
-    let a1 = rpm
-        .iter()
-        .zip(&bearing)
-        .filter(|(n, _)| **n >= 2000.0 - 1e-9 && **n <= 3000.0 + 1e-9)
-        .map(|(_, a)| *a)
-        .fold(0.0, f64::max);
+    // A1 inside 2000–3000 rpm at the bearings (N_min and MCS included exactly): the
+    // closed form's maximum over the range on a 20001-point grid
+    let dense = |a: f64, b: f64, f: &dyn Fn(f64) -> f64| {
+        (0..=20000)
+            .map(|i| f(a + (b - a) * i as f64 / 20000.0))
+            .fold(0.0, f64::max)
+    };
+    let a1 = dense(2000.0, 3000.0, &bearing_at);
     assert!(rel(case.a1_um, a1) < 1e-6, "{} vs {a1}", case.a1_um);
     assert_eq!(r.avl_um, 25.4);
     let scc = api::scale_factor(25.4, a1).unwrap();
     assert!(rel(case.scale_factor, scc) < 1e-6);
     // clearance at the disk: Scc × the largest orbit (pk-pk) up to trip (= MCS)
-    let big = rpm
-        .iter()
-        .zip(&disk)
-        .filter(|(n, _)| **n <= 3000.0 + 1e-9)
-        .map(|(_, a)| *a)
-        .fold(0.0, f64::max);
+    let big = dense(0.0, 3000.0, &|n| 2e6 * x(n * PI / 30.0));
     let cl = &case.clearances[0];
     assert!(
         rel(cl.scaled_major_um, scc * big) < 1e-6,
@@ -192,6 +190,68 @@ fn jeffcott_api_analysis_matches_closed_forms() {
     assert!(rel(l.csr.unwrap(), 3000.0 / rigid_rpm) < 1e-3);
     assert!(l.criteria.csr_region.is_none(), "no gas density given");
     assert!(r.edition.contains("API 617"));
+}
+
+/// Speed (rpm), amplification factor of the closed-form unbalance response of a 1-DOF rotor
+/// `|X| ∝ r²/√((1 − r²)² + (2ζr)²)`: peak at r_p² = 1/(1 − 2ζ²), |X|² = peak²/2 at the roots
+/// u = r² of (1 − A)u² − (2 − 4ζ²)u + 1 = 0 with A = 8ζ²(1 − ζ²).
+fn closed_form_half_power(zeta: f64, wn: f64) -> api::HalfPower {
+    let rp = 1.0 / (1.0 - 2.0 * zeta * zeta).sqrt();
+    let a = 8.0 * zeta * zeta * (1.0 - zeta * zeta);
+    let b = 2.0 - 4.0 * zeta * zeta;
+    let disc = (b * b - 4.0 * (1.0 - a)).sqrt();
+    let (u1, u2) = (
+        (b - disc) / (2.0 * (1.0 - a)),
+        (b + disc) / (2.0 * (1.0 - a)),
+    );
+    let to_rpm = |r: f64| r * wn * 30.0 / PI;
+    let (n1, n2) = (to_rpm(u1.sqrt()), to_rpm(u2.sqrt()));
+    api::HalfPower {
+        peak_speed: to_rpm(rp),
+        peak_amplitude: f64::NAN,
+        n1,
+        n2,
+        af: to_rpm(rp) / (n2 - n1),
+    }
+}
+
+/// A lightly damped rotor (ζ = 0.002, AF ≈ 250, half-power band 0.4 % of the critical, about
+/// one step of the default 401-point grid): the refined AF, peak and clearance maximum equal
+/// the closed form (1e-6), whatever the grid (default and a 3-point grid); before the
+/// refinement the default grid gave an AF and a peak tens of percent off.
+#[test]
+fn lightly_damped_peak_is_refined() {
+    let zeta = 0.002;
+    let (_, k) = stiffness();
+    let wn = (k / M).sqrt();
+    let h = closed_form_half_power(zeta, wn);
+    let c = 2.0 * zeta * (k * M).sqrt();
+    let m = model_z("", zeta);
+    for speeds in [None, Some(vec![0.0, 0.5 * wn, 1.6 * wn])] {
+        let mut opts = Api617Options::from_model(&m).unwrap();
+        opts.speeds = speeds.clone();
+        let r = api617(&m, &opts).unwrap();
+        let case = &r.cases[0];
+        let af = case.amplification_factor.unwrap();
+        assert!(rel(af, h.af) < 1e-6, "{speeds:?}: AF {af} vs {}", h.af);
+        assert!(rel(case.peak_speed_rpm.unwrap(), h.peak_speed) < 1e-6);
+        let me = case.unbalances[0].magnitude_g_mm * 1e-6;
+        let w = h.peak_speed * PI / 30.0;
+        let disk_pk = 2e6 * me * w * w / c64::new(k - M * w * w, c * w).norm();
+        assert!(
+            rel(case.peak_um.unwrap(), disk_pk * k / (2.0 * KB)) < 1e-6,
+            "{speeds:?}: peak {:?}",
+            case.peak_um
+        );
+        // the clearance at the disk: its largest orbit up to trip is the resonance peak
+        let cl = &case.clearances[0];
+        assert!(
+            rel(cl.scaled_major_um, case.scale_factor * disk_pk) < 1e-6,
+            "{} vs {}",
+            cl.scaled_major_um,
+            case.scale_factor * disk_pk
+        );
+    }
 }
 
 #[test]

@@ -22,9 +22,11 @@ use crate::model::{Connection, ConnectionKind, Machine, RotorModel};
 use faer::c64;
 use rotorlab_core::Warning;
 use rotorlab_core::coeff::{CoefficientModel, Coefficients};
+use rotorlab_core::roots::brent;
 use rotorlab_core::units::rad_s_to_rpm;
 use rotorlab_standards::api617 as api;
 use serde::Serialize;
+use std::f64::consts::PI;
 
 /// Stiffness standing in for rigid supports in the critical speed ratio, N/m.
 pub const RIGID_SUPPORT_STIFFNESS: f64 = 1e11;
@@ -150,8 +152,12 @@ pub struct ApiCase {
     pub side: Option<api::Side>,
     /// actual separation margin, %
     pub actual_margin_pct: Option<f64>,
-    /// separation margin met (true when none is required)
+    /// separation margin met (true when none is required; false when the peak is not
+    /// resolved)
     pub margin_pass: bool,
+    /// this mode's response peak was found within ±20 % of its critical speed (false: the
+    /// case is not assessed, warning `api617_peak_not_resolved`)
+    pub peak_resolved: bool,
     /// largest probe major axis inside the operating range (A1), µm pk-pk
     pub a1_um: f64,
     /// vibration limit A_vl met by A1
@@ -368,6 +374,39 @@ fn on_rigid_supports(model: &RotorModel) -> RotorModel {
     m
 }
 
+/// Maximum of `f` on `[a, b]` by golden-section search (a unimodal bracket; to 1e-10 of `b`),
+/// returning the best point evaluated.
+fn golden_max<F>(mut f: F, a: f64, b: f64) -> Result<(f64, f64), rotorlab_core::CoreError>
+where
+    F: FnMut(f64) -> Result<f64, rotorlab_core::CoreError>,
+{
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (a, b);
+    let mut c = b - g * (b - a);
+    let mut d = a + g * (b - a);
+    let (mut fc, mut fd) = (f(c)?, f(d)?);
+    let tol = 1e-10 * b.abs().max(1.0);
+    for _ in 0..80 {
+        if (b - a).abs() <= tol {
+            break;
+        }
+        if fc > fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = f(c)?;
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = f(d)?;
+        }
+    }
+    Ok(if fc > fd { (c, fc) } else { (d, fd) })
+}
+
 fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
@@ -564,26 +603,65 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
                 angle_deg: ang,
             });
         }
-        // 4. the response
-        let r = unbalance_response(
-            model,
-            &speeds,
-            &UnbalanceOptions {
-                unbalances: unbalances
-                    .iter()
-                    .map(|u| Unbalance {
-                        node: u.node,
-                        magnitude: u.magnitude_g_mm * 1e-6,
-                        angle: u.angle_deg.to_radians(),
-                    })
-                    .collect(),
-                nodes: Some(report_nodes.clone()),
-                amplitude: Amplitude::PeakPeak,
-                parallel: true,
-                ..Default::default()
-            },
-        )?;
+        // 4. the response: the requested speeds, the operating-range limits and the trip speed
+        // exactly, and a local sweep over ±20 % of the critical fine enough to hold about 10
+        // samples in the half-power band (from the mode's log decrement); the peak and the
+        // half-power crossings are then refined on the response itself (golden section, Brent)
+        let zeta = mode
+            .log_dec
+            .filter(|d| d.is_finite() && *d > 0.0)
+            .map(|d| d / (4.0 * PI * PI + d * d).sqrt())
+            .unwrap_or(0.0);
+        let coarse_step = speeds
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(0.0, f64::max)
+            .max(1e-9 * wc);
+        let band = 2.0 * zeta * wc;
+        let n_local = if band > 0.0 {
+            ((0.4 * wc / (band / 10.0).min(coarse_step)).ceil() as usize + 1).clamp(41, 1601)
+        } else {
+            1601
+        };
+        let mut all: Vec<f64> = speeds.clone();
+        all.extend([opts.min_speed, opts.mcs, opts.trip]);
+        all.extend(linspace(0.8 * wc, 1.2 * wc, n_local));
+        all.sort_by(|a, b| a.total_cmp(b));
+        all.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * b.abs().max(1.0));
+        let uopts = UnbalanceOptions {
+            unbalances: unbalances
+                .iter()
+                .map(|u| Unbalance {
+                    node: u.node,
+                    magnitude: u.magnitude_g_mm * 1e-6,
+                    angle: u.angle_deg.to_radians(),
+                })
+                .collect(),
+            nodes: Some(report_nodes.clone()),
+            amplitude: Amplitude::PeakPeak,
+            parallel: true,
+            ..Default::default()
+        };
+        let r = unbalance_response(model, &all, &uopts)?;
         warnings.extend(r.warnings.iter().cloned());
+        let single = UnbalanceOptions {
+            parallel: false,
+            nodes: None,
+            ..uopts.clone()
+        };
+        // orbit major axis (µm pk-pk) of one node at one speed (rad/s)
+        let at = |node: usize, w: f64| -> Result<f64, rotorlab_core::CoreError> {
+            let rr = unbalance_response(
+                model,
+                &[w],
+                &UnbalanceOptions {
+                    nodes: Some(vec![node]),
+                    ..single.clone()
+                },
+            )
+            .map_err(|e| rotorlab_core::CoreError::invalid("response refinement", e.to_string()))?;
+            Ok(2e6 * rr.nodes[0].major_m[0])
+        };
         let major_pp = |node: usize| -> Vec<f64> {
             r.nodes
                 .iter()
@@ -593,37 +671,113 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         };
         let rpm: Vec<f64> = r.speeds_rpm.clone();
         let crit_rpm = rad_s_to_rpm(wc);
-        // the probe with the largest local peak near the critical (±20 %)
-        let mut best: Option<(usize, api::HalfPower)> = None;
-        let mut best_any: Option<(usize, usize, f64)> = None;
+        let to_w = |n: f64| n * PI / 30.0;
+        // the case's own peak: at each probe the local maximum nearest the critical speed
+        // (within ±20 %; a larger peak of another mode in the window is not this case's), then
+        // the probe whose peak is largest among those nearest the critical
+        let mut cands: Vec<(usize, usize, f64)> = Vec::new();
         for &p in &probe_nodes {
             let a = major_pp(p);
-            for k in 1..a.len().saturating_sub(1) {
-                if a[k] >= a[k - 1]
-                    && a[k] >= a[k + 1]
-                    && (rpm[k] - crit_rpm).abs() <= 0.2 * crit_rpm
-                {
-                    if best_any.is_none_or(|b| a[k] > b.2) {
-                        best_any = Some((p, k, a[k]));
-                    }
-                    if let Some(h) = api::half_power(&rpm, &a, k)
-                        && best.is_none_or(|b| h.peak_amplitude > b.1.peak_amplitude)
-                    {
-                        best = Some((p, h));
-                    }
-                }
+            let near = (1..a.len().saturating_sub(1))
+                .filter(|&k| {
+                    a[k] >= a[k - 1]
+                        && a[k] >= a[k + 1]
+                        && a[k] > 0.0
+                        && (rpm[k] - crit_rpm).abs() <= 0.2 * crit_rpm
+                })
+                .min_by(|x, y| {
+                    (rpm[*x] - crit_rpm)
+                        .abs()
+                        .total_cmp(&(rpm[*y] - crit_rpm).abs())
+                });
+            if let Some(k) = near {
+                cands.push((p, k, a[k]));
             }
         }
-        let (probe_node, peak_rpm, peak_um, hp, af) = match (&best, &best_any) {
-            (Some((p, h)), _) => (
-                Some(*p),
+        let dmin = cands
+            .iter()
+            .map(|c| (rpm[c.1] - crit_rpm).abs())
+            .fold(f64::INFINITY, f64::min);
+        let chosen = cands
+            .iter()
+            .filter(|c| (rpm[c.1] - crit_rpm).abs() <= dmin + 0.01 * crit_rpm)
+            .max_by(|x, y| x.2.total_cmp(&y.2))
+            .copied();
+        let peak_resolved = chosen.is_some();
+        let mut refined: Option<api::HalfPower> = None;
+        if let Some((p, k, _)) = chosen {
+            let a = major_pp(p);
+            if let Some(h) = api::half_power(&rpm, &a, k) {
+                // the peak: golden section on the response between the neighbouring samples
+                let (xp, yp) = golden_max(|w| at(p, w), to_w(rpm[k - 1]), to_w(rpm[k + 1]))
+                    .map_err(|e| LateralError::analysis("API response peak", e))?;
+                let (xp, yp) = if yp >= a[k] {
+                    (rad_s_to_rpm(xp), yp)
+                } else {
+                    (rpm[k], a[k])
+                };
+                let half = yp / std::f64::consts::SQRT_2;
+                // the half-power crossings: the samples that bracket peak/√2, then Brent
+                let lo = (0..k).rev().find(|&i| a[i] <= half);
+                let hi = (k + 1..a.len()).find(|&i| a[i] <= half);
+                if let (Some(i), Some(j)) = (lo, hi) {
+                    let mut f = |w: f64| at(p, w).map(|v| v - half);
+                    let tol = 1e-9 * wc;
+                    let n1 = brent(
+                        &mut f,
+                        to_w(rpm[i]),
+                        to_w(rpm[i + 1]),
+                        a[i] - half,
+                        a[i + 1] - half,
+                        tol,
+                        80,
+                    );
+                    let n2 = brent(
+                        &mut f,
+                        to_w(rpm[j - 1]),
+                        to_w(rpm[j]),
+                        a[j - 1] - half,
+                        a[j] - half,
+                        tol,
+                        80,
+                    );
+                    if let (Ok(n1), Ok(n2)) = (n1, n2) {
+                        let (n1, n2) = (rad_s_to_rpm(n1.x), rad_s_to_rpm(n2.x));
+                        if n2 > n1 {
+                            refined = Some(api::HalfPower {
+                                peak_speed: xp,
+                                peak_amplitude: yp,
+                                n1,
+                                n2,
+                                af: xp / (n2 - n1),
+                            });
+                        }
+                    }
+                }
+                if refined.is_none() {
+                    refined = Some(h);
+                }
+            }
+        } else {
+            warnings.push(Warning::new(
+                "api617_peak_not_resolved",
+                format!(
+                    "case {}: no response peak of this mode within ±20 % of its critical speed {:.0} rpm (at any bearing): the case is not assessed",
+                    ci + 1,
+                    crit_rpm
+                ),
+            ));
+        }
+        let (probe_node, peak_rpm, peak_um, hp, af) = match (refined, chosen) {
+            (Some(h), Some((p, _, _))) => (
+                Some(p),
                 Some(h.peak_speed),
                 Some(h.peak_amplitude),
                 Some([h.n1, h.n2]),
                 Some(h.af),
             ),
-            (None, Some((p, k, a))) => (Some(*p), Some(rpm[*k]), Some(*a), None, None),
-            (None, None) => (None, None, None, None, None),
+            (None, Some((p, k, a))) => (Some(p), Some(rpm[k]), Some(a), None, None),
+            _ => (None, None, None, None, None),
         };
         let (side, actual, required, margin_pass) = match (af, peak_rpm) {
             (Some(af), Some(nc)) => {
@@ -641,9 +795,9 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
                 };
                 (Some(side), Some(actual), required, pass)
             }
-            _ => (None, None, None, true),
+            _ => (None, None, None, peak_resolved),
         };
-        if af.is_none() {
+        if af.is_none() && peak_resolved {
             warnings.push(Warning::new(
                 "api617_no_half_power",
                 format!(
@@ -653,56 +807,57 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
                 ),
             ));
         }
-        let in_range = |k: usize| rpm[k] >= min_rpm - 1e-9 && rpm[k] <= mcs_rpm + 1e-9;
-        let mut a1: f64 = 0.0;
-        for &p in &probe_nodes {
-            let a = major_pp(p);
-            for (k, v) in a.iter().enumerate() {
-                if in_range(k) {
-                    a1 = a1.max(*v);
+        // the largest value of `node` over the samples `keep`, refined by golden section when
+        // it is an interior local maximum of those samples
+        let refined_max = |node: usize,
+                           keep: &dyn Fn(f64) -> bool|
+         -> Result<(f64, f64), LateralError> {
+            let a = major_pp(node);
+            let idx: Vec<usize> = (0..a.len()).filter(|&k| keep(rpm[k])).collect();
+            let Some(&kmax) = idx.iter().max_by(|x, y| a[**x].total_cmp(&a[**y])) else {
+                return Ok((0.0, 0.0));
+            };
+            let interior = kmax > 0
+                && kmax + 1 < a.len()
+                && keep(rpm[kmax - 1])
+                && keep(rpm[kmax + 1])
+                && a[kmax] >= a[kmax - 1]
+                && a[kmax] >= a[kmax + 1];
+            if interior {
+                let (x, y) = golden_max(|w| at(node, w), to_w(rpm[kmax - 1]), to_w(rpm[kmax + 1]))
+                    .map_err(|e| LateralError::analysis("API response maximum", e))?;
+                if y > a[kmax] {
+                    return Ok((rad_s_to_rpm(x), y));
                 }
             }
-        }
-        if !speeds
-            .iter()
-            .any(|s| *s >= opts.min_speed && *s <= opts.mcs)
-        {
-            warnings.push(Warning::new(
-                "api617_no_operating_speed",
-                "no response speed inside the operating range: A1 is 0",
-            ));
+            Ok((rpm[kmax], a[kmax]))
+        };
+        let in_range = |n: f64| n >= min_rpm * (1.0 - 1e-12) && n <= mcs_rpm * (1.0 + 1e-12);
+        let mut a1: f64 = 0.0;
+        for &p in &probe_nodes {
+            a1 = a1.max(refined_max(p, &in_range)?.1);
         }
         let scc = if a1 > 0.0 {
             api::scale_factor(avl, a1).map_err(|e| std_err("design", e))?
         } else {
             6.0
         };
-        let clearances = model
-            .design
-            .clearances
-            .iter()
-            .map(|c| {
-                let a = major_pp(c.node);
-                let (k, m) = a
-                    .iter()
-                    .enumerate()
-                    .filter(|(k, _)| rpm[*k] <= trip_rpm + 1e-9)
-                    .max_by(|x, y| x.1.total_cmp(y.1))
-                    .map(|(k, v)| (k, *v))
-                    .unwrap_or((0, 0.0));
-                let limit = 0.75 * c.diametral_m * 1e6;
-                ClearanceCheck {
-                    name: c.name.clone(),
-                    node: c.node,
-                    z_m: c.z_m,
-                    clearance_um: c.diametral_m * 1e6,
-                    limit_um: limit,
-                    scaled_major_um: m * scc,
-                    at_rpm: rpm.get(k).copied().unwrap_or(0.0),
-                    pass: m * scc < limit,
-                }
-            })
-            .collect();
+        let to_trip = |n: f64| n <= trip_rpm * (1.0 + 1e-12);
+        let mut clearances = Vec::new();
+        for c in &model.design.clearances {
+            let (at_rpm, m) = refined_max(c.node, &to_trip)?;
+            let limit = 0.75 * c.diametral_m * 1e6;
+            clearances.push(ClearanceCheck {
+                name: c.name.clone(),
+                node: c.node,
+                z_m: c.z_m,
+                clearance_um: c.diametral_m * 1e6,
+                limit_um: limit,
+                scaled_major_um: m * scc,
+                at_rpm,
+                pass: m * scc < limit,
+            });
+        }
         cases.push(ApiCase {
             case: ci + 1,
             critical_speed_rpm: crit_rpm,
@@ -717,6 +872,7 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
             side,
             actual_margin_pct: actual,
             margin_pass,
+            peak_resolved,
             a1_um: a1,
             vibration_pass: a1 <= avl,
             scale_factor: scc,
