@@ -344,10 +344,10 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
     let _ = writeln!(
         s,
         "\n## Verdict\n\n{}",
-        if r.pass {
-            "PASS: every separation margin, vibration limit and clearance is met and no Level II analysis is required."
-        } else {
-            "**FAIL**: see the items marked FAIL above (or Level II required)."
+        match r.verdict {
+            "pass" => "PASS: every separation margin, vibration limit and clearance is met and no Level II analysis is required.".to_string(),
+            "fail" => "**FAIL**: see the items marked FAIL above (or Level II required).".to_string(),
+            _ => format!("**NOT ASSESSED**: {}.", r.not_assessed.join("; ")),
         }
     );
     if !r.warnings.is_empty() {

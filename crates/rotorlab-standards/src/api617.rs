@@ -238,8 +238,10 @@ pub fn csr_region(csr: f64, rho: f64) -> Result<CsrRegion, StandardsError> {
     })
 }
 
-/// Level I screening result: Level II is required when `Q_0/Q_A < 2`, or `δ(Q_A) < 0.1`, or
-/// (when the gas density is known) the rotor lies in CSR region B.
+/// Level I screening result (API 617 8th edition, Level I screening criteria, as implemented
+/// in ROSS's former API report module): Level II is required when `Q_0/Q_A < 2`, or
+/// `δ(Q_A) < 0.1`, or `2 ≤ Q_0/Q_A < 10` and the rotor lies in CSR region B. A rotor with
+/// `Q_0/Q_A ≥ 10` (or `Q_0` beyond the sweep to 10 Q_A) is not sent to Level II by its CSR.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LevelOneCriteria {
     /// `Q_0 / Q_A` (`None` when the sweep never reaches δ = 0: stable to 10 Q_A)
@@ -252,6 +254,8 @@ pub struct LevelOneCriteria {
     pub log_dec_pass: bool,
     /// CSR region (when the gas density is known)
     pub csr_region: Option<CsrRegion>,
+    /// the CSR region decides (`2 ≤ Q_0/Q_A < 10` with the other two criteria met)
+    pub csr_applies: bool,
     /// Level II analysis required
     pub level2_required: bool,
 }
@@ -267,13 +271,17 @@ pub fn level_one(
     let q_ratio = q0.map(|q| q / qa);
     let q_ratio_pass = q_ratio.is_none_or(|r| r >= 2.0);
     let log_dec_pass = log_dec_at_qa >= 0.1;
+    let csr_applies = q_ratio_pass && log_dec_pass && q_ratio.is_some_and(|r| r < 10.0);
     Ok(LevelOneCriteria {
         q_ratio,
         q_ratio_pass,
         log_dec_at_qa,
         log_dec_pass,
         csr_region,
-        level2_required: !q_ratio_pass || !log_dec_pass || csr_region == Some(CsrRegion::B),
+        csr_applies,
+        level2_required: !q_ratio_pass
+            || !log_dec_pass
+            || (csr_applies && csr_region == Some(CsrRegion::B)),
     })
 }
 
@@ -346,6 +354,13 @@ mod tests {
         assert!(c.level2_required && !c.q_ratio_pass);
         let c = level_one(None, qa, 0.05, None).unwrap();
         assert!(c.level2_required && c.q_ratio_pass && !c.log_dec_pass);
+        // region B sends a rotor to Level II only when 2 <= Q_0/Q_A < 10
+        let c = level_one(Some(3.0 * qa), qa, 0.3, Some(CsrRegion::B)).unwrap();
+        assert!(c.level2_required && c.csr_applies);
+        let c = level_one(Some(12.0 * qa), qa, 0.3, Some(CsrRegion::B)).unwrap();
+        assert!(!c.level2_required && !c.csr_applies);
+        let c = level_one(None, qa, 0.3, Some(CsrRegion::B)).unwrap();
+        assert!(!c.level2_required);
     }
 
     /// Half-power method on the closed-form 1-DOF response |H| = 1/√((1−r²)² + (2ζr)²):

@@ -201,10 +201,11 @@ fn print_report(r: &Api617Result) {
     println!();
     println!(
         "overall: {}",
-        if r.pass {
-            "PASS (all margins, limits and clearances met; no Level II required)"
-        } else {
-            "FAIL (see the items marked FAIL or Level II required)"
+        match r.verdict {
+            "pass" =>
+                "PASS (all margins, limits and clearances met; no Level II required)".to_string(),
+            "fail" => "FAIL (see the items marked FAIL or Level II required)".to_string(),
+            _ => format!("NOT ASSESSED ({})", r.not_assessed.join("; ")),
         }
     );
 }

@@ -259,8 +259,13 @@ pub struct Api617Result {
     pub level1: Option<LevelOne>,
     /// first forward mode of the complete model at MCS
     pub complete_model: Option<CompleteModelStability>,
-    /// all checks pass and no Level II analysis is required
+    /// `verdict == "pass"`: every check was made and passed and no Level II analysis is
+    /// required (false when something could not be assessed)
     pub pass: bool,
+    /// "pass", "fail" or "not_assessed" (a check could not be made: see `not_assessed`)
+    pub verdict: &'static str,
+    /// why the analysis could not assess the rotor (empty when it could)
+    pub not_assessed: Vec<String>,
     /// warnings
     pub warnings: Vec<Warning>,
 }
@@ -1026,10 +1031,49 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
             log_dec: m.log_dec,
             pass: m.log_dec.is_some_and(|d| d >= 0.1),
         });
-    let pass = cases
+    let failed = !cases
         .iter()
         .all(|c| c.margin_pass && c.vibration_pass && c.clearances.iter().all(|x| x.pass))
-        && level1.as_ref().is_none_or(|l| !l.criteria.level2_required);
+        || level1.as_ref().is_some_and(|l| l.criteria.level2_required);
+    let mut not_assessed = Vec::new();
+    for c in cases.iter().filter(|c| !c.peak_resolved) {
+        not_assessed.push(format!(
+            "case {}: the response peak of the {:.0} rpm critical was not resolved",
+            c.case, c.critical_speed_rpm
+        ));
+    }
+    match &level1 {
+        None => not_assessed
+            .push("Level I stability screen not made (no [[design.stages]])".to_string()),
+        Some(l) => {
+            if l.sweep.q0_ambiguous
+                || l.sweep.log_dec[..=2].iter().any(|d| !d.is_finite())
+                || l.sweep.tracking_jumps_n_m.iter().any(|j| j[0] < l.qa_n_m)
+            {
+                not_assessed.push(
+                    "Level I: the first forward mode could not be tracked continuously to Q_0 / Q_A"
+                        .to_string(),
+                );
+            }
+            if l.criteria.csr_applies && l.criteria.csr_region.is_none() {
+                not_assessed.push(
+                    "Level I: 2 <= Q_0/Q_A < 10, so the CSR region decides, but it is unknown (no gas density or no rigid-support critical)"
+                        .to_string(),
+                );
+            }
+        }
+    }
+    let verdict = if failed {
+        "fail"
+    } else if not_assessed.is_empty() {
+        "pass"
+    } else {
+        "not_assessed"
+    };
+    for n in &not_assessed {
+        warnings.push(Warning::new("api617_not_assessed", n.clone()));
+    }
+    let pass = verdict == "pass";
     // one warning per kind (e.g. extrapolation at several speeds)
     let mut seen = Vec::new();
     warnings.retain(|w| {
@@ -1057,6 +1101,8 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         level1,
         complete_model,
         pass,
+        verdict,
+        not_assessed,
         warnings,
     })
 }
