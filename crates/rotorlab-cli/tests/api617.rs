@@ -135,3 +135,24 @@ fn iso21940_helper() {
     assert_eq!(code, 2);
     assert!(err.contains("not between the planes"), "{err}");
 }
+
+/// A rotor without `[[design.stages]]`: the Level I screen is skipped, so the analysis cannot
+/// assess the rotor: `verdict` is `not_assessed` and `pass` false (it used to read PASS).
+#[test]
+fn api617_without_stages_is_not_assessed() {
+    let path = std::env::temp_dir().join(format!("rotorlab-nostages-{}.toml", std::process::id()));
+    let text = std::fs::read_to_string(repo("examples/api617_compressor.toml")).unwrap();
+    let cut = text.find("[[design.stages]]").unwrap();
+    let end = text.find("[[design.clearances]]").unwrap();
+    std::fs::write(&path, format!("{}{}", &text[..cut], &text[end..])).unwrap();
+    let v = json(&["api617", path.to_str().unwrap(), "--json", "-q"]);
+    assert_eq!(v["verdict"], "not_assessed");
+    assert_eq!(v["pass"], false);
+    assert!(
+        v["not_assessed"][0]
+            .as_str()
+            .unwrap()
+            .contains("Level I stability screen not made")
+    );
+    let _ = std::fs::remove_file(&path);
+}
