@@ -292,7 +292,7 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
         }
         let _ = writeln!(s, "\n| item | value | criterion |\n|---|---|---|");
         let _ = writeln!(s, "| Q_A | {:.1} N/m | |", l.qa_n_m);
-        let _ = writeln!(s, "| Q_0 | {} N/m | |", opt(l.sweep.q0_n_m, 1));
+        let _ = writeln!(s, "| Q_0 | {} | |", l.sweep.q0_text(1));
         let _ = writeln!(
             s,
             "| Q_0 / Q_A | {} | ≥ 2: {} |",
@@ -344,10 +344,10 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
     let _ = writeln!(
         s,
         "\n## Verdict\n\n{}",
-        if r.pass {
-            "PASS: every separation margin, vibration limit and clearance is met and no Level II analysis is required."
-        } else {
-            "**FAIL**: see the items marked FAIL above (or Level II required)."
+        match r.verdict {
+            "pass" => "PASS: every separation margin, vibration limit and clearance is met and no Level II analysis is required.".to_string(),
+            "fail" => "**FAIL**: see the items marked FAIL above (or Level II required).".to_string(),
+            _ => format!("**NOT ASSESSED**: {}.", r.not_assessed.join("; ")),
         }
     );
     if !r.warnings.is_empty() {
