@@ -394,6 +394,37 @@ fn convert_rebases_bearing_files() {
     }
 }
 
+/// `convert x.toml x.toml` is refused instead of overwriting the input and dropping its
+/// comments (QA), also when the two paths are spelled differently; `stability --q-nodes`,
+/// `--q-speed` or `--q-plot` without `--q-sweep` are refused instead of ignored (QA).
+#[test]
+fn convert_onto_its_input_and_q_flags_without_a_sweep_are_refused() {
+    let dir = tmp("convert-same");
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("m.toml");
+    std::fs::copy(repo("examples/three_mass_rotor.toml"), &f).unwrap();
+    let before = std::fs::read_to_string(&f).unwrap();
+    let other = dir.join(".").join("m.toml");
+    for out in [f.to_str().unwrap(), other.to_str().unwrap()] {
+        let (code, _, err) = run(&["convert", f.to_str().unwrap(), out]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains("is the input file"), "{err}");
+    }
+    assert_eq!(std::fs::read_to_string(&f).unwrap(), before);
+    let m = repo("examples/pedestal_rotor.toml");
+    for extra in [
+        ["--q-nodes", "5"],
+        ["--q-speed", "3000rpm"],
+        ["--q-plot", "q.svg"],
+    ] {
+        let mut args = vec!["stability", m.as_str(), "--speeds", "0rpm..3000rpm:3"];
+        args.extend(extra);
+        let (code, _, err) = run(&args);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(err.contains("--q-sweep"), "{err}");
+    }
+}
+
 /// A model's own warnings (here `implausible_geometry` for `od = "50"`, a 50 m shaft) reach
 /// the JSON `warnings` of the analysis, not only stderr.
 #[test]

@@ -267,16 +267,15 @@ impl RotorModel {
         shaft + disks + pm
     }
 
-    /// Axial position of the rotor's centre of mass, m (shaft elements at their mid-length —
-    /// exact for uniform elements, within the element length for tapered ones — disks and
-    /// shaft point masses).
+    /// Axial position of the rotor's centre of mass, m (shaft elements at their centroids —
+    /// the mid-length of a uniform element, nearer the thicker end of a tapered one — disks
+    /// and shaft point masses).
     pub fn mass_center(&self) -> f64 {
         let mut m = 0.0;
         let mut mz = 0.0;
         for e in &self.elements {
-            let z = 0.5 * (self.nodes_z[e.left] + self.nodes_z[e.left + 1]);
             m += e.mass();
-            mz += e.mass() * z;
+            mz += e.mass() * self.nodes_z[e.left] + e.mass_moment();
         }
         for d in &self.disks {
             m += d.mass;

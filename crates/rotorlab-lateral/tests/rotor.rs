@@ -905,3 +905,28 @@ fn bearings_in_one_plane_are_warned_about() {
             .contains("the only bearing sits at z = 0.5 m")
     );
 }
+
+/// The centre of mass of a tapered shaft is the centroid of a frustum, not its mid-length:
+/// radii r1 (left) and r2 (right) over L put it at z = L (r1² + 2 r1 r2 + 3 r2²) /
+/// (4 (r1² + r1 r2 + r2²)) from the left end (QA: the element mid-points gave 0.5728767 m where ROSS and the
+/// exact centroid give 0.5728578 m). One element and eight give the exact value to 1e-12
+/// (Gauss quadrature integrates the quadratic area exactly), and a uniform shaft its middle.
+#[test]
+fn mass_center_of_a_tapered_shaft_is_the_frustum_centroid() {
+    let (r1, r2, l) = (0.05, 0.025, 1.0);
+    let want =
+        l * (r1 * r1 + 2.0 * r1 * r2 + 3.0 * r2 * r2) / (4.0 * (r1 * r1 + r1 * r2 + r2 * r2));
+    for n in [1, 8] {
+        let m = parse(
+            &format!(
+                "[[shaft]]\nlength = \"1 m\"\nod_left = \"100 mm\"\nod_right = \"50 mm\"\nmaterial = \"steel\"\nelements = {n}\n"
+            ),
+            "t.toml",
+        )
+        .unwrap();
+        let z = m.mass_center();
+        assert!((z - want).abs() < 1e-12, "{n} elements: {z} vs {want}");
+    }
+    let u = parse(GOOD_SHAFT, "u.toml").unwrap();
+    assert!((u.mass_center() - 0.5).abs() < 1e-12);
+}

@@ -100,7 +100,8 @@ pub fn permissible_residual_unbalance_g_mm(
     let g = positive("grade G (mm/s)", g_mm_s)?;
     let m = positive("rotor mass (kg)", mass_kg)?;
     let n = positive("maximum service speed (rpm)", speed_rpm)?;
-    Ok(FACTOR * g * m / n)
+    // inputs at the edges of floating point (1e300 kg at 1e-300 rpm) overflow
+    positive("U_per (g*mm) from these inputs", FACTOR * g * m / n)
 }
 
 /// The permissible residual unbalance of one correction plane.
@@ -147,6 +148,13 @@ mod tests {
 
     /// Issue acceptance: G 6.3, 100 kg, 3000 rpm → 2005.4 g·mm (to the 0.05 g·mm the number
     /// is given to); by hand 60000/(2π)·6.3·100/3000 = 2005.352.
+    /// An overflowing U_per (QA: 1e300 kg at 1e-300 rpm gave inf with exit 0) is an error.
+    #[test]
+    fn u_per_overflow_is_an_error() {
+        let e = permissible_residual_unbalance_g_mm(2.5, 1e300, 1e-300).unwrap_err();
+        assert!(e.to_string().contains("U_per"), "{e}");
+    }
+
     #[test]
     fn u_per_reference() {
         let u = permissible_residual_unbalance_g_mm(6.3, 100.0, 3000.0).unwrap();

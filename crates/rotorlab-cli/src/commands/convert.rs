@@ -17,6 +17,18 @@ pub struct Args {
 
 pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     let file = a.input.display().to_string();
+    // writing onto the input would replace it (and drop its comments) without a word
+    let same = match (a.input.canonicalize(), a.output.canonicalize()) {
+        (Ok(i), Ok(o)) => i == o,
+        _ => a.input == a.output,
+    };
+    if same {
+        return Err(anyhow!(
+            "the output {} is the input file: give another output path (convert does not overwrite its input)",
+            a.output.display()
+        )
+        .into());
+    }
     let text = std::fs::read_to_string(&a.input).with_context(|| format!("reading {file}"))?;
     let mut raw: RawModel = match detect_format(&text) {
         ModelFormat::Ross => {

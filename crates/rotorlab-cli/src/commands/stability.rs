@@ -40,13 +40,13 @@ pub struct Args {
     pub q_sweep: Option<String>,
     /// Nodes carrying the swept Q, shared equally (comma list; default: the shaft node nearest
     /// mid-span between the outermost bearings)
-    #[arg(long, value_delimiter = ',')]
+    #[arg(long, value_delimiter = ',', requires = "q_sweep")]
     pub q_nodes: Option<Vec<String>>,
     /// Rotor speed of the Q sweep (default: the last speed)
-    #[arg(long)]
+    #[arg(long, requires = "q_sweep")]
     pub q_speed: Option<String>,
     /// Write the Q sweep plot to this SVG/PNG file
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", requires = "q_sweep")]
     pub q_plot: Option<PathBuf>,
     /// Eigen-solver
     #[arg(long, value_enum, default_value = "auto")]

@@ -369,6 +369,26 @@ impl ShaftElement {
             })
             .sum()
     }
+
+    /// First moment of the element's mass about its left node, kg·m: ∫ ρ A(s) s ds over the
+    /// length (Gauss, exact for the linear taper of the diameters, whose area is quadratic).
+    /// Its centroid is `mass_moment() / mass()` from the left node (mid-length when uniform).
+    pub fn mass_moment(&self) -> f64 {
+        self.layers
+            .iter()
+            .map(|ly| {
+                let mut m = 0.0;
+                for (x, w) in GAUSS6 {
+                    let (a, _) = section(
+                        ly.od.0 + (ly.od.1 - ly.od.0) * x,
+                        ly.id.0 + (ly.id.1 - ly.id.0) * x,
+                    );
+                    m += w * a * ly.material.density * self.length * (x * self.length);
+                }
+                m
+            })
+            .sum()
+    }
 }
 
 /// Position in the 8-DOF element vector `[x1, y1, α1, β1, x2, y2, α2, β2]` and sign of each
