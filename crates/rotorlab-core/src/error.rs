@@ -68,6 +68,11 @@ pub struct Warning {
     pub code: String,
     /// Human-readable explanation.
     pub message: String,
+    /// What the warning is about (e.g. a bearing's name) when warnings of one code about
+    /// different things stand side by side; sweeps keep one warning per code and subject.
+    /// Absent from JSON when not set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subject: Option<String>,
 }
 
 impl Warning {
@@ -76,7 +81,27 @@ impl Warning {
         Warning {
             code: code.into(),
             message: message.into(),
+            subject: None,
         }
+    }
+
+    /// Create a warning about `subject` (see [`Warning::subject`]).
+    pub fn about(
+        code: impl Into<String>,
+        subject: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Self {
+        Warning {
+            subject: Some(subject.into()),
+            ..Warning::new(code, message)
+        }
+    }
+
+    /// Whether `list` holds a warning of the same code and subject (a sweep reports the
+    /// first of each: one per bearing for `extrapolation`, not one per speed).
+    pub fn is_repeated_in(&self, list: &[Warning]) -> bool {
+        list.iter()
+            .any(|x| x.code == self.code && x.subject == self.subject)
     }
 }
 

@@ -445,8 +445,9 @@ impl Assembly {
                             error: e,
                         })?;
                 if extrapolated {
-                    warnings.push(Warning::new(
+                    warnings.push(Warning::about(
                         "extrapolation",
+                        conn.name.clone(),
                         format!(
                             "'{}': {:.1} rpm and whirl frequency {:.4} Hz are not both inside its coefficient table; coefficients were extrapolated",
                             conn.name,
@@ -470,8 +471,9 @@ impl Assembly {
                         error: e,
                     })?;
             if extrapolated {
-                warnings.push(Warning::new(
+                warnings.push(Warning::about(
                     "extrapolation",
+                    conn.name.clone(),
                     format!(
                         "'{}': {:.1} rpm is outside its coefficient table; coefficients were extrapolated",
                         conn.name,

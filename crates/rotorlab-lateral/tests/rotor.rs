@@ -930,3 +930,43 @@ fn mass_center_of_a_tapered_shaft_is_the_frustum_centroid() {
     let u = parse(GOOD_SHAFT, "u.toml").unwrap();
     assert!((u.mass_center() - 0.5).abs() < 1e-12);
 }
+
+/// A sweep keeps one `extrapolation` warning per bearing, not one for the first bearing only
+/// (QA: api617 and campbell named bearing 1 where modal named both): two bearings whose tables
+/// end at 1000 rpm, swept to 2000 rpm, give two warnings, with the bearings as subjects.
+#[test]
+fn sweeps_warn_about_each_extrapolated_bearing() {
+    let table = "[bearings.table]\nspeeds = [\"0 rpm\", \"1000 rpm\"]\nkxx = [1e7, 2e7]\nkyy = [1e7, 2e7]\n";
+    let m = parse(
+        &format!(
+            "{GOOD_SHAFT}[[bearings]]\nname = \"A\"\nz = \"0 m\"\n{table}[[bearings]]\nname = \"B\"\nz = \"1 m\"\n{table}"
+        ),
+        "x.toml",
+    )
+    .unwrap();
+    let speeds: Vec<f64> = (0..5)
+        .map(|i| i as f64 * 500.0 * std::f64::consts::PI / 30.0)
+        .collect();
+    let c = campbell(
+        &m,
+        &speeds,
+        &CampbellOptions {
+            n_modes: 4,
+            orders: vec![],
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let subjects: Vec<Option<String>> = c
+        .warnings
+        .iter()
+        .filter(|w| w.code == "extrapolation")
+        .map(|w| w.subject.clone())
+        .collect();
+    assert_eq!(
+        subjects,
+        [Some("A".to_string()), Some("B".to_string())],
+        "{:?}",
+        c.warnings
+    );
+}

@@ -220,7 +220,7 @@ fn solve_at(
             rs.pairs = pairs;
             rs.converged = conv;
             for x in ws {
-                if !warnings.iter().any(|y| y.code == x.code) {
+                if !x.is_repeated_in(&warnings) {
                     warnings.push(x);
                 }
             }
@@ -333,7 +333,7 @@ pub fn campbell(
     let mut warnings: Vec<Warning> = Vec::new();
     for r in &per_speed {
         for w in &r.warnings {
-            if !warnings.iter().any(|x| x.code == w.code) {
+            if !w.is_repeated_in(&warnings) {
                 warnings.push(w.clone());
             }
         }

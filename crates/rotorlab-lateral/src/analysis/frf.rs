@@ -299,7 +299,7 @@ fn solve_columns(
         let (v, ws) = p?;
         all.extend(v);
         for w in ws {
-            if !warnings.iter().any(|x| x.code == w.code) {
+            if !w.is_repeated_in(&warnings) {
                 warnings.push(w);
             }
         }

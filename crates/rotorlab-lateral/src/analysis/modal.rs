@@ -328,7 +328,7 @@ pub fn modal_with(
         roots.backward_error = be;
         roots.converged = conv;
         for x in w {
-            if !warnings.iter().any(|y| y.code == x.code) {
+            if !x.is_repeated_in(&warnings) {
                 warnings.push(x);
             }
         }
@@ -377,7 +377,7 @@ pub fn modal_with(
             )?;
             u.pairs = pairs;
             for x in w {
-                if !warnings.iter().any(|y| y.code == x.code) {
+                if !x.is_repeated_in(&warnings) {
                     warnings.push(x);
                 }
             }

@@ -85,7 +85,7 @@ impl Cache {
 }
 
 fn push_unique(warnings: &mut Vec<Warning>, w: Warning) {
-    if !warnings.iter().any(|x| x.code == w.code) {
+    if !w.is_repeated_in(warnings) {
         warnings.push(w);
     }
 }

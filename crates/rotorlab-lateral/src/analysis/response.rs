@@ -605,7 +605,7 @@ pub fn unbalance_response(
     let mut warnings: Vec<Warning> = Vec::new();
     for (_, ws) in &rows {
         for w in ws {
-            if !warnings.iter().any(|x| x.code == w.code) {
+            if !w.is_repeated_in(&warnings) {
                 warnings.push(w.clone());
             }
         }
