@@ -1430,18 +1430,19 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
                 return Err(ctx.err(&f, "missing the shear modulus 'G' or Poisson's ratio 'nu'"));
             }
         };
-        // beyond any material by orders of magnitude (diamond: E ~1.2 TPa; osmium 22 590
-        // kg/m^3): a unit slip, and the eigenproblem loses every digit (fuzzing: E = 1e30 GPa)
-        for (v, limit, key, what) in [
-            (e, MAX_MODULUS, "E", "Young's modulus, Pa"),
-            (g, MAX_MODULUS, "G", "shear modulus, Pa"),
-            (density, MAX_DENSITY, "density", "density, kg/m^3"),
+        // beyond any material by orders of magnitude (diamond: E ~1.2 TPa, a deliberately
+        // rigid shaft ~1e15 Pa; osmium 22 590 kg/m^3): a unit slip, and the eigenproblem loses
+        // every digit (fuzzing: E = 1e30 GPa)
+        for (v, limit, key, what, unit) in [
+            (e, MAX_MODULUS, "E", "Young's modulus", "Pa"),
+            (g, MAX_MODULUS, "G", "shear modulus", "Pa"),
+            (density, MAX_DENSITY, "density", "density", "kg/m^3"),
         ] {
             if v > limit {
                 return Err(ctx.err(
                     &format!("{f}.{key}"),
                     format!(
-                        "the {what} is {v:e}, above {limit:e}: no material comes near (steel 211 GPa, 7810 kg/m^3); check the units"
+                        "{what} {v:.3e} {unit} is above {limit:e} {unit}: beyond any material, and even a deliberately rigid shaft needs no more than ~1e15 Pa (steel: 211 GPa, 7810 kg/m^3); check the units"
                     ),
                 ));
             }
@@ -1801,31 +1802,34 @@ pub fn build(raw: &RawModel, file: &str) -> Result<RotorModel, LateralError> {
         // beyond any machine by orders of magnitude: a unit slip, and the eigenproblem of a
         // 1e30 kg disk on a 100 kg shaft has no significant digit left (fuzzing: such a model
         // took minutes in dense fallbacks and gave 0 Hz modes)
-        for (v, limit, key, what) in [
+        for (v, limit, key, what, unit) in [
             (
                 mass,
                 MAX_DISK_MASS,
                 if geometry { "width" } else { "mass" },
-                "mass, kg",
+                "mass",
+                "kg",
             ),
             (
                 ip,
                 MAX_DISK_INERTIA,
                 if geometry { "od" } else { "ip" },
-                "polar inertia, kg*m^2",
+                "polar inertia",
+                "kg*m^2",
             ),
             (
                 it,
                 MAX_DISK_INERTIA,
                 if geometry { "od" } else { "it" },
-                "transverse inertia, kg*m^2",
+                "transverse inertia",
+                "kg*m^2",
             ),
         ] {
             if v > limit {
                 return Err(ctx.err(
                     &format!("{f}.{key}"),
                     format!(
-                        "the disk's {what} is {v:e}, above {limit:e}: no rotor is that heavy (the largest turbine-generator rotors weigh about 300 t); check the units"
+                        "the disk's {what} {v:.3e} {unit} is above {limit:e} {unit}: no rotor is that heavy (the largest turbine-generator rotors weigh about 300 t); check the units"
                     ),
                 ));
             }
@@ -2252,8 +2256,10 @@ fn plausibility(
     w
 }
 
-/// The largest Young's or shear modulus of a material accepted, Pa (10 TPa; diamond ~1.2 TPa).
-pub const MAX_MODULUS: f64 = 1e13;
+/// The largest Young's or shear modulus of a material accepted, Pa (1e18: diamond is ~1.2e12;
+/// a shaft made rigid on purpose needs ~1e15, and above 1e18 its stiffness matrix loses every
+/// digit against the bearings').
+pub const MAX_MODULUS: f64 = 1e18;
 /// The largest material density accepted, kg/m³ (1e5; osmium, the densest metal, 22 590).
 pub const MAX_DENSITY: f64 = 1e5;
 

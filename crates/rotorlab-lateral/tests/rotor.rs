@@ -289,7 +289,7 @@ fn bad_input_gives_clear_errors() {
         "[[materials]]\nname = \"x\"\nE = \"1e30 GPa\"\nnu = 0.3\ndensity = \"7800 kg/m^3\"\n[[shaft]]\nlength = \"1 m\"\nod = \"50 mm\"\nmaterial = \"x\"\n",
     );
     assert!(
-        e.contains("materials[0].E") && e.contains("above 1e13"),
+        e.contains("materials[0].E") && e.contains("above 1e18 Pa"),
         "{e}"
     );
     let e = err(
