@@ -21,7 +21,9 @@ use crate::frequencies::BearingMultiples;
 use crate::severity::Levels;
 use num_complex::Complex64;
 use rotorlab_core::Warning;
-use rotorlab_signal::envelope::{BandSelection, EnvelopeOptions, envelope_spectrum};
+use rotorlab_signal::envelope::{
+    BandSelection, EnvelopeOptions, envelope_spectrum, fast_kurtogram, impulsive_band_min_width,
+};
 use rotorlab_signal::order::{AngleModel, OrderTrackOptions, order_track};
 use rotorlab_signal::spectrum::{Spectrum, SpectrumOptions, amplitude_spectrum};
 use rotorlab_signal::units::{Amplitude, Kind, overall};
@@ -32,6 +34,13 @@ use std::f64::consts::PI;
 /// A line is taken as present when it stands this many times above the local noise floor
 /// (≈ 12 dB).
 pub const PRESENT: f64 = 4.0;
+
+/// The 1X line is looked for within ±3 % of the given speed (`measured_1x_hz`); none there
+/// gives the warning `speed_not_confirmed`.
+pub const SPEED_SEARCH: f64 = 0.03;
+
+/// A measured 1X more than 1 % from the given speed gives the warning `speed_mismatch`.
+pub const SPEED_MISMATCH: f64 = 0.01;
 
 /// The orders examined: 1/3X, 1/2X, 1X, 1.5X, 2X, 2.5X, 3X, 3.5X, 4X … 10X.
 pub const ORDERS: [f64; 15] = [
@@ -65,20 +74,34 @@ pub struct Line {
     pub amplitude: f64,
     /// the local noise floor (median of the lines around it)
     pub floor: f64,
-    /// amplitude / floor
+    /// amplitude / floor (0 when there is no local maximum near the expected frequency)
     pub prominence: f64,
+    /// whether a local maximum of the spectrum was found near the expected frequency (`false`:
+    /// no line there; `amplitude` is then the level of the spectrum at the expected frequency)
+    pub peak: bool,
 }
 
 impl Line {
     /// Whether the line stands [`PRESENT`] times above the floor.
     pub fn present(&self) -> bool {
-        self.prominence >= PRESENT
+        self.peak && self.prominence >= PRESENT
     }
 }
 
 /// The local noise floor of a spectrum at `f_hz`: the median of the lines within
-/// ±max(30 lines, 15 % of f) (the median ignores the few peaks in the window).
+/// ±max(30 lines, 15 % of f) (the median ignores the few peaks in the window), and at least
+/// [`FLOOR_RELATIVE`] times the largest line of the spectrum (a noise-free synthetic signal has a
+/// floor of rounding error, which would make every line look prominent).
 pub fn noise_floor(s: &Spectrum, f_hz: f64) -> f64 {
+    let top = s.amplitude.iter().skip(1).cloned().fold(0.0, f64::max);
+    local_median(s, f_hz).max(FLOOR_RELATIVE * top)
+}
+
+/// Lowest noise floor relative to the largest line of a spectrum: 1e-4 (−80 dB, about the
+/// dynamic range of a field acquisition); lines below it are not told from noise.
+pub const FLOOR_RELATIVE: f64 = 1e-4;
+
+fn local_median(s: &Spectrum, f_hz: f64) -> f64 {
     let df = s.resolution_hz;
     let w = (30.0 * df).max(0.15 * f_hz);
     let lo = (((f_hz - w) / df).floor().max(1.0)) as usize;
@@ -91,33 +114,65 @@ pub fn noise_floor(s: &Spectrum, f_hz: f64) -> f64 {
     v[v.len() / 2]
 }
 
-/// The line at `f_hz`: the largest line within ±max(1 line, `tol_rel`·f) (interpolated when it
-/// is a local maximum; if the interpolated peak lies farther than max(`tol_rel`·f, ¾ line) from
-/// `f_hz`, the line at the nearest bin), with its prominence. `None` outside the spectrum.
+/// The line at `f_hz`: the largest local maximum of the spectrum whose interpolated frequency
+/// lies within max(`tol_rel`·f, ¾ line) of `f_hz`, with its prominence. When there is none,
+/// there is no line there: the result is the bin at `f_hz` with `peak = false` and prominence
+/// 0 (its amplitude, the level of the spectrum there, is an upper bound of a line at `f_hz`; it
+/// is often the skirt of a line nearby and is never taken as a line). `None` outside the
+/// spectrum.
 pub fn line_at(s: &Spectrum, label: &str, f_hz: f64, tol_rel: f64) -> Option<Line> {
-    if !(f_hz > 0.0 && f_hz < 0.98 * s.fs_hz / 2.0) {
+    line_near(s, label, f_hz, f_hz, tol_rel)
+}
+
+/// As [`line_at`], looked for around `center_hz` (e.g. a multiple of the measured 1X) and
+/// labelled with the expected frequency `expected_hz`.
+pub fn line_near(
+    s: &Spectrum,
+    label: &str,
+    expected_hz: f64,
+    center_hz: f64,
+    tol_rel: f64,
+) -> Option<Line> {
+    let f_hz = center_hz;
+    if !(f_hz > 0.0 && f_hz < 0.98 * s.fs_hz / 2.0 && s.amplitude.len() >= 3) {
         return None;
     }
-    let tol = ((tol_rel * f_hz) / s.resolution_hz).ceil().max(1.0) as usize;
-    let mut m = s.harmonics(f_hz, 1, tol).into_iter().next()?;
-    // a peak found near the edge of the window belongs to something else: take the line at
-    // the expected frequency instead
-    if (m.frequency_hz - f_hz).abs() > (tol_rel * f_hz).max(0.75 * s.resolution_hz) {
-        let k = ((f_hz / s.resolution_hz).round() as usize).min(s.amplitude.len() - 1);
-        m.frequency_hz = s.frequency_hz[k];
-        m.amplitude = s.amplitude[k] * s.tone_factor();
-    }
+    let df = s.resolution_hz;
+    let reach = (tol_rel * f_hz).max(0.75 * df);
+    let a = &s.amplitude;
+    let last = a.len() - 1;
+    let k0 = ((f_hz / df).round() as usize).min(last);
+    let span = (reach / df).ceil() as usize + 1;
+    let lo = k0.saturating_sub(span).max(1);
+    let hi = (k0 + span).min(last - 1);
+    let best = (lo..=hi)
+        .filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1])
+        .map(|k| rotorlab_signal::spectrum::interpolate_peak(s, k))
+        .filter(|p| (p.frequency_hz - f_hz).abs() <= reach)
+        .max_by(|p, q| p.amplitude.total_cmp(&q.amplitude));
     let floor = noise_floor(s, f_hz);
-    Some(Line {
-        label: label.to_string(),
-        expected_hz: f_hz,
-        frequency_hz: m.frequency_hz,
-        amplitude: m.amplitude,
-        floor,
-        prominence: if floor > 0.0 {
-            m.amplitude / floor
-        } else {
-            f64::INFINITY
+    Some(match best {
+        Some(p) => Line {
+            label: label.to_string(),
+            expected_hz,
+            frequency_hz: p.frequency_hz,
+            amplitude: p.amplitude,
+            floor,
+            prominence: if floor > 0.0 {
+                p.amplitude / floor
+            } else {
+                f64::INFINITY
+            },
+            peak: true,
+        },
+        None => Line {
+            label: label.to_string(),
+            expected_hz,
+            frequency_hz: s.frequency_hz[k0],
+            amplitude: a[k0] * s.tone_factor(),
+            floor,
+            prominence: 0.0,
+            peak: false,
         },
     })
 }
@@ -250,6 +305,8 @@ pub struct RecordFeatures {
     pub amplitude_convention: String,
     /// line spacing of the analysis spectrum, Hz
     pub resolution_hz: f64,
+    /// length of the record, s (`None` for a given spectrum)
+    pub duration_s: Option<f64>,
     /// broadband levels
     pub levels: Levels,
     /// nX lines (see [`ORDERS`])
@@ -266,6 +323,9 @@ pub struct RecordFeatures {
     /// lines at the component frequencies (those within 2.5 lines of a stronger nX line, which
     /// the spectrum cannot resolve, are left out)
     pub components: Vec<Line>,
+    /// the component lines left out because they lie within 2.5 lines of a stronger nX line
+    /// (not resolved at this resolution)
+    pub components_not_resolved: Vec<Line>,
     /// envelope analysis (accelerometers, with bearings)
     pub envelope: Option<EnvelopeFeatures>,
     /// notes
@@ -343,15 +403,52 @@ pub struct RecordSetup<'a> {
 }
 
 /// Frame length of the analysis spectra: about 60 lines per order (resolution ≈ speed/60,
-/// enough to separate 0.42X from 0.5X and 1X sidebands), at most half the record (≥ 3
-/// averages with 50 % overlap), a power of two between 256 and 2^18.
-pub fn nfft_for(fs_hz: f64, speed_hz: f64, len: usize) -> usize {
-    let want = (60.0 * fs_hz / speed_hz).max(256.0) as usize;
+/// enough to separate 0.42X from 0.5X and 1X sidebands), or finer where a component needs it
+/// (`need_resolution_hz`, see [`resolution_needed`]: 2×LF next to 2X, pole-pass sidebands next
+/// to 1X), at most half the record (≥ 3 averages with 50 % overlap), a power of two between 256
+/// and 2^18 (2^20 for a needed resolution).
+pub fn nfft_for(fs_hz: f64, speed_hz: f64, len: usize, need_resolution_hz: Option<f64>) -> usize {
+    let want = (60.0 * fs_hz / speed_hz)
+        .max(256.0)
+        .min((1u64 << 40) as f64) as usize;
     let mut n = want.next_power_of_two().min(1 << 18);
+    if let Some(r) = need_resolution_hz.filter(|r| *r > 0.0) {
+        let need = (fs_hz / r).min((1u64 << 40) as f64) as usize;
+        n = n.max(need.next_power_of_two().min(1 << 20));
+    }
     while n > 256 && n > len / 2 {
         n /= 2;
     }
     n.min(len)
+}
+
+/// The lines a component needs resolved from a shaft harmonic: components of the `electrical`
+/// group (2×LF, 1X ± PPF, RBPF ± 2×LF) at `gap` Hz from the nearest harmonic 1X … 10X need a
+/// resolution of gap / [`RESOLVE_LINES`] (the rules call lines closer than 3 resolutions
+/// unresolved); the finest over the components, Hz. Gaps below 0.05 Hz (frames over 60 s)
+/// are not asked for.
+pub fn resolution_needed(components: &[Component], speed_hz: f64) -> Option<f64> {
+    components
+        .iter()
+        .filter(|c| c.group == "electrical")
+        .filter_map(|c| {
+            let gap = (1..=10)
+                .map(|n| (c.frequency_hz - n as f64 * speed_hz).abs())
+                .filter(|g| *g > 1e-9)
+                .fold(f64::INFINITY, f64::min);
+            (gap.is_finite() && gap >= 0.05).then_some(gap / RESOLVE_LINES)
+        })
+        .reduce(f64::min)
+}
+
+/// Lines two components must be apart to be told apart (Hann main lobe ±2 lines, plus one).
+pub const RESOLVE_LINES: f64 = 3.0;
+
+/// The shortest record whose analysis frame (a power of two of samples, at most half the
+/// record) gives a line spacing of `resolution_hz` or finer at `fs_hz`, s.
+pub fn record_needed_s(fs_hz: f64, resolution_hz: f64) -> f64 {
+    let n = ((fs_hz / resolution_hz).ceil().min((1u64 << 40) as f64) as usize).next_power_of_two();
+    2.0 * n as f64 / fs_hz
 }
 
 fn convert_lines(raw: &Spectrum, f: impl Fn(f64, f64) -> f64, units: &str) -> Spectrum {
@@ -399,7 +496,12 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
         setup.sensor_kind
     };
     let si = if known { sig.meta.unit.si_factor } else { 1.0 };
-    let n = nfft_for(sig.fs_hz, setup.speed_hz, sig.len());
+    let n = nfft_for(
+        sig.fs_hz,
+        setup.speed_hz,
+        sig.len(),
+        resolution_needed(setup.components, setup.speed_hz),
+    );
     if sig.len() < 4 * n.min(sig.len()) / 2 {
         warnings.push(Warning::new(
             "short_record",
@@ -458,6 +560,7 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
         v
     };
     let mut f = spectral_features(analysis, setup, levels, warnings)?;
+    f.duration_s = Some(sig.len() as f64 / sig.fs_hz);
     // phase vectors
     let revs = sig.duration_s() * setup.speed_hz;
     if revs >= 16.0 {
@@ -593,25 +696,45 @@ fn spectral_features(
             ),
         ));
     }
+    // the 1X: the largest local maximum within ±SPEED_SEARCH of the given speed (a nominal
+    // speed, a slip, a rounded tachometer reading); the other orders are looked for at
+    // multiples of the measured 1X
+    let one = line_at(&s, "1X", fr, SPEED_SEARCH);
+    let measured_1x_hz = one.as_ref().filter(|l| l.present()).map(|l| l.frequency_hz);
+    let f1 = measured_1x_hz.unwrap_or(fr);
     let orders: Vec<Line> = ORDERS
         .iter()
-        .filter_map(|n| line_at(&s, &order_label(*n), n * fr, 0.01))
+        .filter_map(|n| {
+            if *n == 1.0 {
+                one.clone()
+            } else {
+                line_near(&s, &order_label(*n), n * fr, n * f1, 0.01)
+            }
+        })
         .collect();
-    let one = orders.iter().find(|l| l.label == "1X").cloned();
     let a1 = one.as_ref().map(|l| l.amplitude).unwrap_or(0.0);
-    let measured_1x_hz = one
-        .as_ref()
-        .filter(|l| l.present() && ((l.frequency_hz - fr) / fr).abs() < 0.015)
-        .map(|l| l.frequency_hz);
-    if measured_1x_hz.is_none() {
-        warnings.push(Warning::new(
+    match measured_1x_hz {
+        None => warnings.push(Warning::new(
             "speed_not_confirmed",
             format!(
-                "{}: no 1X line stands out near {fr:.3} Hz ({:.1} rpm); check the speed and the sample rate",
+                "{}: no 1X line stands out within ±{:.0} % of {fr:.3} Hz ({:.1} rpm); check the speed and the sample rate",
                 setup.label,
+                SPEED_SEARCH * 100.0,
                 fr * 60.0
             ),
-        ));
+        )),
+        Some(m) if ((m - fr) / fr).abs() > SPEED_MISMATCH => warnings.push(Warning::new(
+            "speed_mismatch",
+            format!(
+                "{}: the 1X line is at {m:.3} Hz ({:.1} rpm), {:+.2} % from the given {fr:.3} Hz ({:.1} rpm); the nX lines are taken at multiples of the measured 1X, the component frequencies (bearings, gears, electrical) at the given speed: check the speed (give {:.1} rpm if the 1X line is the shaft's)",
+                setup.label,
+                m * 60.0,
+                (m / fr - 1.0) * 100.0,
+                fr * 60.0,
+                m * 60.0
+            ),
+        )),
+        _ => {}
     }
     let harmonics_present = orders
         .iter()
@@ -659,19 +782,19 @@ fn spectral_features(
         .collect();
     subsynchronous.truncate(6);
     // a component within 2.5 lines of a stronger nX line cannot be resolved from it
-    let components = setup
+    let (components, unresolved): (Vec<Line>, Vec<Line>) = setup
         .components
         .iter()
         .filter_map(|c| line_at(&s, &c.label, c.frequency_hz, 0.01))
-        .filter(|l| {
+        .partition(|l| {
             !orders.iter().any(|o| {
                 o.present()
                     && o.amplitude > l.amplitude
                     && (o.frequency_hz - l.expected_hz).abs() < 2.5 * s.resolution_hz
                     && (o.expected_hz - l.expected_hz).abs() > 1e-9
             })
-        })
-        .collect();
+        });
+    let components_not_resolved = unresolved;
     Ok(RecordFeatures {
         label: setup.label.clone(),
         speed_rpm: fr * 60.0,
@@ -682,6 +805,7 @@ fn spectral_features(
         units: s.units.clone(),
         amplitude_convention: s.amplitude_convention.label().to_string(),
         resolution_hz: s.resolution_hz,
+        duration_s: None,
         levels,
         orders,
         one_x_energy_fraction,
@@ -689,6 +813,7 @@ fn spectral_features(
         subsynchronous,
         vectors: Vec::new(),
         components,
+        components_not_resolved,
         envelope: None,
         warnings,
         spectrum: s,
@@ -811,6 +936,26 @@ fn analysis_amplitude(s: &Spectrum, f: f64) -> f64 {
     line_at(s, "", f, 0.01).map(|l| l.amplitude).unwrap_or(0.0)
 }
 
+/// The narrowest demodulation band for the bearings' defect lines, Hz: 3 × the highest
+/// fundamental defect frequency (FTF, BPFO, BPFI, BSF, 2×BSF), and at least 2 × (BPFI + 2 × the
+/// bearing's shaft speed), so that the band holds the carrier's sidebands at ± the defect
+/// frequency and the ±1X/±2X sidebands of BPFI. A narrower kurtogram cell demodulates to
+/// nothing at the defect frequency.
+pub fn min_band_width(bearings: &[BearingLines], speed_hz: f64) -> f64 {
+    bearings
+        .iter()
+        .map(|b| {
+            let fb = speed_hz * b.ratio;
+            let m = b.multiples;
+            let top = [m.ftf, m.bpfo, m.bpfi, m.bsf, m.bsf2]
+                .iter()
+                .fold(0.0f64, |a, v| a.max(*v))
+                * fb;
+            (3.0 * top).max(2.0 * (m.bpfi * fb + 2.0 * fb))
+        })
+        .fold(0.0, f64::max)
+}
+
 /// Envelope features: fast-kurtogram band, magnitude envelope, and the defect lines of every
 /// bearing (rotorlab_signal::envelope).
 fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatures> {
@@ -823,8 +968,20 @@ fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatur
         }
         n
     };
+    // the demodulation band: the fast kurtogram's most impulsive cell among those wide enough
+    // for the defect lines and their sidebands (min_band_width)
+    let min_bw = min_band_width(setup.bearings, fr);
+    let k = fast_kurtogram(&sig.samples, sig.fs_hz, None)?;
+    // no impulsive cell: the whole band (its kurtosis is reported; the bearing rules weigh it)
+    let cell = match impulsive_band_min_width(&k, &sig.samples, sig.fs_hz, min_bw) {
+        Ok(b) => b,
+        Err((full, _)) => full,
+    };
     let o = EnvelopeOptions {
-        band: BandSelection::Kurtogram { levels: None },
+        band: BandSelection::Band {
+            low_hz: cell.low_hz.max(0.0),
+            high_hz: cell.high_hz.min(sig.fs_hz / 2.0),
+        },
         spectrum: SpectrumOptions {
             nfft,
             ..SpectrumOptions::default()
@@ -833,10 +990,7 @@ fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatur
     };
     let env = envelope_spectrum(sig, &o)?;
     let s = env.spectrum;
-    let (band_hz, band_kurtosis) = match env.kurtogram_band {
-        Some(b) => ((b.low_hz, b.high_hz), b.kurtosis),
-        None => (env.band_hz.unwrap_or((0.0, sig.fs_hz / 2.0)), 0.0),
-    };
+    let (band_hz, band_kurtosis) = ((cell.low_hz, cell.high_hz), cell.kurtosis);
     let lo = 0.3 * fr;
     let hi = 12.0 * fr;
     let peaks: Vec<_> = s
@@ -1016,5 +1170,143 @@ mod tests {
         let s = &f.subsynchronous[0];
         assert!((s.ratio - 0.45).abs() < 2e-3, "{s:?}");
         assert!((s.relative_to_1x - 0.3).abs() < 0.01, "{s:?}");
+    }
+
+    fn noisy(fs: f64, n: usize, tones: &[(f64, f64)], noise: f64, seed: u64) -> Vec<f64> {
+        // deterministic white noise (xorshift + Box–Muller) plus RMS tones (Hz, RMS)
+        let mut st = seed.max(1);
+        let mut u = move || {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            (st >> 11) as f64 / (1u64 << 53) as f64 + 1e-12
+        };
+        (0..n)
+            .map(|i| {
+                let t = i as f64 / fs;
+                let g = (-2.0 * u().ln()).sqrt() * (2.0 * PI * u()).cos();
+                noise * g
+                    + tones
+                        .iter()
+                        .map(|(f, a)| a * 2f64.sqrt() * (2.0 * PI * f * t + 0.3).cos())
+                        .sum::<f64>()
+            })
+            .collect()
+    }
+
+    /// QA A1: a 1X of 4.000 mm/s RMS at 25.000 Hz with the speed given 1 % and 2.7 % low
+    /// (1485 and 1460.4 rpm) is found at 25.000 Hz with its amplitude (the interpolated tone,
+    /// 0.5 %), with the warning `speed_mismatch` stating the offset (+1.01 %, +2.71 %, to
+    /// 0.01 %); it was 1.999 (the skirt of the line at 24.75 Hz) before. 5 % low, outside the
+    /// ±3 % search, there is no 1X line: `speed_not_confirmed`, and the 1X is not present (no
+    /// skirt value is taken as a line).
+    #[test]
+    fn one_x_found_with_the_speed_off() {
+        let fs = 2560.0;
+        let x = noisy(fs, 51_200, &[(25.0, 4.0)], 0.05, 7);
+        let sig = Signal::new("v", x, fs, EngUnit::parse("mm/s").unwrap()).unwrap();
+        for (given, pct) in [(24.75, 1.0101), (24.34, 2.7116)] {
+            let f = from_signal(&sig, &setup(given)).unwrap();
+            assert!(
+                (f.one_x() / 4.0 - 1.0).abs() < 5e-3,
+                "{given}: {}",
+                f.one_x()
+            );
+            let m = f.measured_1x_hz.unwrap();
+            assert!((m - 25.0).abs() < 0.01, "{m}");
+            let w = f
+                .warnings
+                .iter()
+                .find(|w| w.code == "speed_mismatch")
+                .unwrap_or_else(|| panic!("{:?}", f.warnings));
+            assert!(w.message.contains(&format!("+{pct:.2} %")), "{}", w.message);
+            assert!(!f.warnings.iter().any(|w| w.code == "speed_not_confirmed"));
+        }
+        // 0.5 % off: no mismatch warning
+        let f = from_signal(&sig, &setup(25.0 / 1.005)).unwrap();
+        assert!(!f.warnings.iter().any(|w| w.code == "speed_mismatch"));
+        // 5 % off: outside the search
+        let f = from_signal(&sig, &setup(25.0 / 1.05)).unwrap();
+        assert!(f.measured_1x_hz.is_none());
+        assert!(f.warnings.iter().any(|w| w.code == "speed_not_confirmed"));
+        assert!(!f.order(1.0).unwrap().present(), "{:?}", f.order(1.0));
+    }
+
+    /// The line at a frequency with no local maximum near it is not a line (QA A1): a pure tone
+    /// at 25 Hz, asked for at 24.6 Hz with 1 % tolerance (±0.246 Hz, the tone is 0.4 Hz away
+    /// and the bins between are its skirt): `peak = false`, prominence 0, not present.
+    #[test]
+    fn skirt_is_not_a_line() {
+        let fs = 2560.0;
+        let x = noisy(fs, 51_200, &[(25.0, 4.0)], 0.05, 3);
+        let s = amplitude_spectrum(
+            &x,
+            fs,
+            "mm/s",
+            &SpectrumOptions {
+                nfft: 8192,
+                ..SpectrumOptions::default()
+            },
+        )
+        .unwrap();
+        let l = line_at(&s, "x", 24.6, 0.01).unwrap();
+        assert!(!l.peak && l.prominence == 0.0 && !l.present(), "{l:?}");
+        let l = line_at(&s, "x", 25.1, 0.01).unwrap();
+        assert!(l.peak && (l.frequency_hz - 25.0).abs() < 0.01, "{l:?}");
+    }
+
+    /// QA A2: a 2-pole motor at 2970 rpm (2X = 99.0 Hz, 0.3 mm/s RMS) with 2×LF = 100 Hz
+    /// (2.0 mm/s RMS): 1.0 Hz apart. A 60 s record at 2560 Hz now gets a frame for 3 lines in
+    /// 1 Hz (2560 / (1/3) = 7680 → 8192 … the target is the needed resolution, so 8192 samples,
+    /// 0.3125 Hz, or finer) and the 2X line reads 0.300 (±5 %: the 2×LF line's leakage 3 lines
+    /// away) instead of 2.0 (2×LF taken for 2X at 0.625 Hz lines), 2×LF 2.000 (±2 %).
+    #[test]
+    fn two_x_resolved_from_twice_line_frequency() {
+        let fs = 2560.0;
+        let fr = 2970.0 / 60.0;
+        let x = noisy(
+            fs,
+            153_600,
+            &[(fr, 1.0), (2.0 * fr, 0.3), (100.0, 2.0)],
+            0.05,
+            5,
+        );
+        let sig = Signal::new("v", x, fs, EngUnit::parse("mm/s").unwrap()).unwrap();
+        let comps = [Component {
+            label: "2xLF".into(),
+            group: "electrical".into(),
+            element: "motor".into(),
+            frequency_hz: 100.0,
+        }];
+        let mut su = setup(fr);
+        su.components = &comps;
+        let f = from_signal(&sig, &su).unwrap();
+        assert!(f.resolution_hz <= 1.0 / 3.0, "{}", f.resolution_hz);
+        let a2 = f.order(2.0).unwrap().amplitude;
+        assert!((a2 / 0.3 - 1.0).abs() < 0.05, "2X {a2}");
+        let lf = f.component("2xLF").unwrap().amplitude;
+        assert!((lf / 2.0 - 1.0).abs() < 0.02, "2xLF {lf}");
+        // closed form of the record length for a resolution
+        assert_eq!(record_needed_s(2560.0, 1.0 / 3.0), 2.0 * 8192.0 / 2560.0);
+        assert_eq!(
+            record_needed_s(2000.0, 0.6667 / 3.0),
+            2.0 * 16384.0 / 2000.0
+        );
+    }
+
+    /// QA A3: the narrowest demodulation band for a 6205 at 30 Hz: 3 × BPFI = 3 × 5.4152 × 30
+    /// = 487.37 Hz (> 2 × (BPFI + 2·1X) = 444.9 Hz), to the figures' rounding.
+    #[test]
+    fn minimum_demodulation_band() {
+        let m = crate::frequencies::BearingGeometry::new(9, 0.3126 * 0.0254, 1.537 * 0.0254, 0.0)
+            .unwrap()
+            .multiples();
+        let b = [BearingLines {
+            name: "6205".into(),
+            multiples: m,
+            ratio: 1.0,
+        }];
+        let w = min_band_width(&b, 30.0);
+        assert!((w - 3.0 * 5.4152 * 30.0).abs() < 0.01, "{w}");
     }
 }

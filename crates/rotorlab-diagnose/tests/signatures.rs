@@ -861,7 +861,9 @@ fn motor_electrical_signature() {
 
 /// The same 2×LF on a 2-pole motor at 2980 rpm, recorded for 1 s: 2X (99.33 Hz) and 2×LF
 /// (100 Hz) are 0.67 Hz apart, under 3 resolutions — the finding must say that it cannot
-/// tell them apart and stay below the resolved case.
+/// tell them apart and stay below the resolved case, and name the record length that would
+/// separate them: 3 lines in 0.667 Hz need 0.2222 Hz lines, fs/0.2222 = 9000 → a frame of
+/// 16384 samples (8.19 s) at most half the record → 16.4 s.
 #[test]
 fn motor_electrical_unresolved_from_2x() {
     let d = dir("motor_electrical_short");
@@ -899,7 +901,7 @@ fn motor_electrical_unresolved_from_2x() {
     assert!(
         m.evidence_against
             .iter()
-            .any(|e| e.contains("2X") && e.contains("longer record")),
+            .any(|e| e.contains("2X") && e.contains("a record of at least 16.4 s")),
         "{m:#?}"
     );
     eprintln!("unresolved 2×LF: {:.2}", m.confidence);
@@ -946,6 +948,57 @@ fn rotor_bar_signature() {
             u.evidence_against.iter().any(|e| e.contains("pole-pass")),
             "{u:#?}"
         );
+    }
+}
+
+/// QA A2: pole-pass sidebands of a 4-pole 60 Hz motor at 1790 rpm, PPF = 4 (30 − 29.833) =
+/// 0.667 Hz, 15 % of 1X. A 10 s record at 2560 Hz cannot resolve them (3 lines in 0.667 Hz
+/// need 0.2222 Hz lines: 2560 / 0.2222 = 11520 → frames of 16384 samples, at most half the
+/// record → 12.8 s): not assessed, naming 12.8 s (it said "no induction-motor frequencies"
+/// before). A 30 s record resolves them (the frame follows the need) and rotor_bar ranks first.
+#[test]
+fn rotor_bar_needs_the_record_length_it_states() {
+    let d = dir("rotor_bar_length");
+    let fr = 1790.0 / 60.0;
+    let ppf = 4.0 * (30.0 - fr);
+    let pk = |a: f64| a * 2f64.sqrt();
+    let tones = |a1: f64, lag: f64| {
+        vec![
+            ord(1.0, a1, lag),
+            fixed(fr - ppf, pk(0.15 * a1), lag + 20.0),
+            fixed(fr + ppf, pk(0.15 * a1), lag - 20.0),
+        ]
+    };
+    let machine = INDUCTION_MOTOR.replace("50 Hz", "60 Hz");
+    for (secs, resolved) in [(10.0, false), (30.0, true)] {
+        let f = record(
+            &d,
+            &format!("rb{secs}.csv"),
+            2560.0,
+            secs,
+            1790.0,
+            &[
+                ch("H", "mm/s", tones(2.5, 30.0), 0.05),
+                ch("V", "mm/s", tones(2.2, 120.0), 0.05),
+            ],
+            false,
+            143,
+        );
+        let r = run(&d, &format!("{machine}{}", motor_points(&f, 1790.0)));
+        if resolved {
+            ranks_first(&r, "rotor_bar");
+        } else {
+            let na = r
+                .not_assessed
+                .iter()
+                .find(|n| n.fault == "rotor_bar")
+                .unwrap_or_else(|| panic!("{:#?}", r.not_assessed));
+            assert!(
+                na.reason.contains("a record of at least 12.8 s"),
+                "{}",
+                na.reason
+            );
+        }
     }
 }
 

@@ -563,6 +563,21 @@ pub fn impulsive_band(
     x: &[f64],
     fs_hz: f64,
 ) -> std::result::Result<KurtogramBand, (KurtogramBand, Warning)> {
+    impulsive_band_min_width(k, x, fs_hz, 0.0)
+}
+
+/// As [`impulsive_band`], among the cells at least `min_bandwidth_hz` wide only: a
+/// demodulation band must hold the carrier's sidebands at ± the fault frequency to show it in
+/// the envelope (a band narrower than the fault frequency demodulates to nothing there). The
+/// Gaussian thresholds still count every cell of the kurtogram. When no wide-enough cell
+/// qualifies, `Err` with the level-0 cell and the warning `kurtogram_not_impulsive` (naming
+/// the width).
+pub fn impulsive_band_min_width(
+    k: &Kurtogram,
+    x: &[f64],
+    fs_hz: f64,
+    min_bandwidth_hz: f64,
+) -> std::result::Result<KurtogramBand, (KurtogramBand, Warning)> {
     let n = x.len();
     let mean = x.iter().sum::<f64>() / n.max(1) as f64;
     let c: Vec<f64> = x.iter().map(|v| v - mean).collect();
@@ -588,7 +603,9 @@ pub fn impulsive_band(
     let mut best: Option<KurtogramBand> = None;
     for row in &k.bands {
         for b in row {
-            if energy(b) < MIN_BAND_ENERGY || b.kurtosis <= kurtosis_threshold(b, n, fs_hz, n_cells)
+            if b.bandwidth_hz < min_bandwidth_hz * (1.0 - 1e-9)
+                || energy(b) < MIN_BAND_ENERGY
+                || b.kurtosis <= kurtosis_threshold(b, n, fs_hz, n_cells)
             {
                 continue;
             }
@@ -610,13 +627,25 @@ pub fn impulsive_band(
         Some(b) => Ok(b),
         None => {
             let full = k.bands[0][0];
-            let kb = k.best;
+            let kb = k
+                .bands
+                .iter()
+                .flatten()
+                .filter(|b| b.bandwidth_hz >= min_bandwidth_hz * (1.0 - 1e-9))
+                .copied()
+                .max_by(|a, b| a.kurtosis.total_cmp(&b.kurtosis))
+                .unwrap_or(full);
+            let wide = if min_bandwidth_hz > 0.0 {
+                format!(" at least {min_bandwidth_hz:.0} Hz wide")
+            } else {
+                String::new()
+            };
             Err((
                 full,
                 Warning::new(
                     "kurtogram_not_impulsive",
                     format!(
-                        "no kurtogram band is impulsive: the largest kurtosis, {:.3} in {:.0}–{:.0} Hz, is within what Gaussian noise gives there (threshold {:.3}) or the band is empty; the whole band 0–{:.0} Hz is demodulated instead (give --band for a resonance band)",
+                        "no kurtogram band{wide} is impulsive: the largest kurtosis, {:.3} in {:.0}–{:.0} Hz, is within what Gaussian noise gives there (threshold {:.3}) or the band is empty; the whole band 0–{:.0} Hz is demodulated instead (give --band for a resonance band)",
                         kb.kurtosis,
                         kb.low_hz,
                         kb.high_hz,

@@ -388,3 +388,60 @@ fn envelope_bad_input() {
     assert!(fault_lines(&s, 0.0, &[], 1, 0.01, (0.0, 10.0)).is_err());
     assert!(fault_lines(&s, 10.0, &[("X".into(), -1.0)], 1, 0.01, (0.0, 10.0)).is_err());
 }
+
+/// QA A3: a narrowband burst (4 Hann-windowed bursts of 40 ms at 8100 Hz, fs 20 kHz) plus
+/// outer-race impacts on a 3500 Hz resonance at 107.5 Hz: the fast kurtogram's most impulsive
+/// cell is the burst's, narrower than the defect frequency (a band narrower than the fault
+/// frequency cannot carry its sidebands). With `impulsive_band_min_width` every chosen cell is
+/// at least as wide as asked (487 Hz = 3 × BPFI of a 6205 at 30 Hz), and the width 0 gives the
+/// same band as `impulsive_band`.
+#[test]
+fn kurtogram_band_respects_a_minimum_width() {
+    let fs = 20_000.0;
+    let n = 100_000;
+    let mut rng = Lcg(11);
+    let bpfo = 107.5;
+    let mut x: Vec<f64> = (0..n).map(|_| 0.05 * rng.normal()).collect();
+    let mut t = 0.0;
+    while t < n as f64 / fs {
+        let i0 = (t * fs) as usize;
+        for k in 0..200 {
+            if i0 + k < n {
+                let tk = k as f64 / fs;
+                x[i0 + k] +=
+                    0.5 * (-0.05 * 2.0 * PI * 3500.0 * tk).exp() * (2.0 * PI * 3500.0 * tk).sin();
+            }
+        }
+        t += 1.0 / bpfo;
+    }
+    let len = (0.04 * fs) as usize;
+    for s0 in [0.6, 1.9, 3.1, 4.3] {
+        let i0 = (s0 * fs) as usize;
+        for k in 0..len {
+            let w = 0.5 - 0.5 * (2.0 * PI * k as f64 / (len - 1) as f64).cos();
+            let tt = (i0 + k) as f64 / fs;
+            x[i0 + k] += 0.6 * w * (2.0 * PI * 8100.0 * tt).sin();
+        }
+    }
+    let k = fast_kurtogram(&x, fs, None).unwrap();
+    let free = impulsive_band(&k, &x, fs).unwrap();
+    assert_eq!(impulsive_band_min_width(&k, &x, fs, 0.0).unwrap(), free);
+    assert!(free.bandwidth_hz < bpfo, "{free:?}");
+    let wide = impulsive_band_min_width(&k, &x, fs, 487.4).unwrap();
+    assert!(wide.bandwidth_hz >= 487.4, "{wide:?}");
+}
+
+/// A small deterministic generator for the test above (LCG + Box–Muller).
+struct Lcg(u64);
+impl Lcg {
+    fn u(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn normal(&mut self) -> f64 {
+        (-2.0 * self.u().ln()).sqrt() * (2.0 * PI * self.u()).cos()
+    }
+}

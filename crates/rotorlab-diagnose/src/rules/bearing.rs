@@ -19,6 +19,11 @@
 use super::{Evidence, Outcome, Rule, Scorer, keep_best, ramp_log};
 use crate::features::{DefectLine, EnvelopeFeatures, PRESENT, line_at};
 
+/// Cap of a bearing defect whose demodulation band is not impulsive (kurtogram kurtosis < 1):
+/// periodic envelope lines without impacts are a modulation, not shown to be a localised
+/// defect ("possible, low confidence").
+pub const NOT_IMPULSIVE_CAP: f64 = 0.35;
+
 /// The defect a rule looks for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Defect {
@@ -329,6 +334,14 @@ fn score(
             format!(
                 "the most impulsive band {:.0}–{:.0} Hz has a kurtosis of only {:.2} (impacts of a localised defect raise it)",
                 env.band_hz.0, env.band_hz.1, env.band_kurtosis
+            ),
+        );
+        // envelope lines without impacts: a modulation, not shown to be a localised defect
+        s.cap(
+            NOT_IMPULSIVE_CAP,
+            format!(
+                "no impulsive band (kurtosis {:.2} < 1): at most possible, low confidence",
+                env.band_kurtosis
             ),
         );
     }

@@ -21,6 +21,29 @@
 //! signature analysis has its own dB scale), not from a standard.
 
 use super::{Evidence, Outcome, Rule, Scorer, keep_best, ramp_log, significance};
+use crate::features::{RESOLVE_LINES, RecordFeatures, record_needed_s};
+
+/// What it takes to reach a resolution of `res` Hz: the record length needed (frames of a
+/// power of two of samples, at most half the record), or, for a record already that long, the
+/// frame limit; for a given spectrum, the line spacing.
+fn longer(f: &RecordFeatures, res: f64) -> String {
+    let fs = f.spectrum.fs_hz;
+    match f.duration_s {
+        Some(d) => {
+            let need = record_needed_s(fs, res);
+            if d + 1e-9 < need {
+                format!(
+                    "a record of at least {need:.1} s at {fs:.0} Hz separates them (this one is {d:.1} s)"
+                )
+            } else {
+                format!(
+                    "the record ({d:.1} s) is long enough, but the analysis frame is limited to 2^20 samples at {fs:.0} Hz: lower the sample rate (decimate) to separate them"
+                )
+            }
+        }
+        None => format!("a spectrum with lines of {res:.3} Hz or finer separates them"),
+    }
+}
 
 /// The stator/air-gap (2×LF) rule.
 #[derive(Debug, Clone, Copy)]
@@ -67,12 +90,14 @@ impl Rule for MotorElectrical {
             let harmonic = n * fr;
             let gap = (l.expected_hz - harmonic).abs();
             let res = f.resolution_hz;
-            if gap < 3.0 * res {
+            if gap < RESOLVE_LINES * res {
                 s.oppose(
                     0.5,
                     format!(
-                        "{}: {n:.0}X at {harmonic:.2} Hz is {gap:.2} Hz from 2×LF {:.2} Hz, under 3 × the resolution {res:.3} Hz: the line may be {n:.0}X (mechanical); a longer record separates them",
-                        p.name, l.expected_hz
+                        "{}: {n:.0}X at {harmonic:.2} Hz is {gap:.2} Hz from 2×LF {:.2} Hz, under 3 × the resolution {res:.3} Hz: the line may be {n:.0}X (mechanical); {}",
+                        p.name,
+                        l.expected_hz,
+                        longer(f, gap / RESOLVE_LINES)
                     ),
                 );
             } else if l.present()
@@ -108,18 +133,25 @@ impl Rule for RotorBar {
         let mut unresolved = None;
         for p in e.points.iter().filter(|p| p.radial()) {
             let f = p.now();
-            let (Some(lo), Some(hi)) = (f.component("1X -PPF"), f.component("1X +PPF")) else {
+            let fr = f.speed_rpm / 60.0;
+            let find = |k: &str| {
+                f.component(k)
+                    .or_else(|| f.components_not_resolved.iter().find(|l| l.label == k))
+            };
+            let (Some(lo), Some(hi)) = (find("1X -PPF"), find("1X +PPF")) else {
                 continue;
             };
-            let fr = f.speed_rpm / 60.0;
             let ppf = hi.expected_hz - fr;
-            if ppf < 3.0 * f.resolution_hz {
+            if ppf < RESOLVE_LINES * f.resolution_hz
+                || f.component("1X -PPF").is_none()
+                || f.component("1X +PPF").is_none()
+            {
                 unresolved = Some(format!(
-                    "the pole-pass sidebands at ±{ppf:.3} Hz around 1X need a resolution of {:.3} Hz or finer; {} has {:.3} Hz (record at least {:.0} s)",
-                    ppf / 3.0,
+                    "the pole-pass sidebands at ±{ppf:.3} Hz around 1X need a resolution of {:.3} Hz or finer; {} has {:.3} Hz: {}",
+                    ppf / RESOLVE_LINES,
                     p.name,
                     f.resolution_hz,
-                    (3.0 / ppf).ceil()
+                    longer(f, ppf / RESOLVE_LINES)
                 ));
                 continue;
             }
