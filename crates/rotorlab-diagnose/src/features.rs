@@ -687,6 +687,19 @@ fn spectral_features(
             format!("{}: running speed {fr} Hz must be positive", setup.label),
         ));
     }
+    if fr >= s.fs_hz / 2.0 {
+        return Err(DiagnoseError::invalid(
+            "speed",
+            format!(
+                "{}: running speed {} rpm ({} Hz) puts 1X at or above fs/2 = {} Hz (sample rate {} Hz): the record cannot show it; check the speed and the sample rate",
+                setup.label,
+                short(fr * 60.0),
+                short(fr),
+                s.fs_hz / 2.0,
+                s.fs_hz
+            ),
+        ));
+    }
     if fr < 3.0 * s.resolution_hz {
         warnings.push(Warning::new(
             "coarse_spectrum",
@@ -818,6 +831,15 @@ fn spectral_features(
         warnings,
         spectrum: s,
     })
+}
+
+/// A number for a message: 4 decimals below 10^7, else 4 significant digits in e-notation.
+fn short(v: f64) -> String {
+    if v.abs() < 1e7 {
+        format!("{}", (v * 1e4).round() / 1e4)
+    } else {
+        format!("{v:.3e}")
+    }
 }
 
 /// `1X`, `0.5X`, `1/3X`.
@@ -1308,5 +1330,24 @@ mod tests {
         }];
         let w = min_band_width(&b, 30.0);
         assert!((w - 3.0 * 5.4152 * 30.0).abs() < 0.01, "{w}");
+    }
+
+    /// QA B1: a speed whose 1X is at or above fs/2 is refused (field `speed`, naming fs), at
+    /// once: 1e8 rpm took 9.5 s and 3.8 GB, 1e30 rpm panicked in the order tracking.
+    #[test]
+    fn speed_above_half_the_sample_rate_is_refused() {
+        let fs = 2560.0;
+        let x = noisy(fs, 25_600, &[(25.0, 1.0)], 0.05, 9);
+        let sig = Signal::new("v", x, fs, EngUnit::parse("mm/s").unwrap()).unwrap();
+        for hz in [1e30 / 60.0, 1e8 / 60.0, 1280.0] {
+            match from_signal(&sig, &setup(hz)) {
+                Err(DiagnoseError::Invalid { field, message }) => {
+                    assert_eq!(field, "speed");
+                    assert!(message.contains("fs/2 = 1280 Hz"), "{message}");
+                }
+                other => panic!("{hz}: {:?}", other.map(|f| f.speed_rpm)),
+            }
+        }
+        assert!(from_signal(&sig, &setup(1270.0)).is_ok());
     }
 }

@@ -133,6 +133,52 @@ speed = "1480 rpm"
     assert_eq!(z, ["A", "A", "A"]);
 }
 
+/// QA A6: the healthy machine above with the speed given 6 % high (1569 rpm for 1480): no 1X
+/// within ±3 % (`speed_not_confirmed`), so "healthy" is at most 0.5 ("possible, medium
+/// confidence") and says why; it read "healthy (likely)" at full weight before.
+#[test]
+fn healthy_capped_when_the_speed_is_not_confirmed() {
+    let d = dir("healthy_unconfirmed");
+    let f = record(
+        &d,
+        "h.csv",
+        5000.0,
+        16.0,
+        1480.0,
+        &[ch(
+            "H",
+            "mm/s",
+            vec![ord(1.0, 0.6, 30.0), ord(2.0, 0.1, 10.0)],
+            0.15,
+        )],
+        false,
+        1,
+    );
+    let r = run(
+        &d,
+        &format!(
+            r#"{MOTOR}
+[[points]]
+name = "DE-H"
+location = "pump DE"
+direction = "horizontal"
+sensor = "velocity"
+signal = "{f}:H"
+speed = "1569 rpm"
+"#
+        ),
+    );
+    let h = &r.faults[0];
+    assert_eq!(h.fault, "healthy", "{:#?}", r.faults);
+    assert!(h.confidence <= 0.5, "{h:#?}");
+    assert!(
+        h.evidence_against
+            .iter()
+            .any(|e| e.contains("speed_not_confirmed")),
+        "{h:#?}"
+    );
+}
+
 /// Unbalance: dominant steady 1X (4.0 mm/s RMS H, 3.4 V, H–V phase difference 90°), 2X 8 %
 /// of 1X, axial 1X 15 % of radial.
 #[test]

@@ -567,11 +567,17 @@ pub(crate) fn lagrange4(x: &[f64], u: f64) -> f64 {
         + (f + 1.0) * f * (f - 1.0) / 6.0 * x2
 }
 
+/// Largest angle-domain signal [`resample_angle`] builds without a larger signal: 2^24
+/// samples (or 64 × the signal's length); beyond it the call is refused.
+pub const MAX_ANGLE_SAMPLES: usize = 1 << 24;
+
 /// Computed order tracking: resample x to `samples_per_rev` points per revolution over the
 /// whole revolutions covered by both the signal and the angle model, by 4-point cubic
 /// interpolation in time (error ≈ (ωΔt)⁴/24 for a component at ω: 4·10⁻⁶ at fs/60). Components
 /// above the Nyquist frequency of the angle sampling (samples_per_rev/2 orders) alias: low-pass
-/// the signal first.
+/// the signal first. A speed reference turning faster than fs/2 on average, or an angle signal
+/// longer than [`MAX_ANGLE_SAMPLES`] (or 64 × the signal), is refused (`speed`,
+/// `samples_per_rev`).
 pub fn resample_angle(
     x: &[f64],
     fs_hz: f64,
@@ -609,7 +615,32 @@ pub fn resample_angle(
             "the signal and the speed reference share less than one whole revolution",
         ));
     }
-    let m = nrev as usize * samples_per_rev;
+    // a speed reference turning faster than fs/2 (more than a revolution per two samples)
+    // aliases and would ask for more angle samples than memory holds
+    let span_samples = (tb - ta) * fs_hz;
+    if nrev > 0.5 * span_samples + 1.0 {
+        return Err(SignalError::invalid(
+            "speed",
+            format!(
+                "the speed reference turns {nrev:.3e} revolutions in {:.6} s ({:.3e} Hz on average), above fs/2 = {} Hz: the speed or the sample rate is wrong",
+                tb - ta,
+                nrev / (tb - ta),
+                fs_hz / 2.0
+            ),
+        ));
+    }
+    let m_f = nrev * samples_per_rev as f64;
+    if m_f > MAX_ANGLE_SAMPLES.max(64 * x.len()) as f64 {
+        return Err(SignalError::invalid(
+            "samples_per_rev",
+            format!(
+                "{nrev:.0} revolutions × {samples_per_rev} samples per revolution = {m_f:.3e} angle samples, over the limit of {} (64 × the {} samples of the signal, at least 2^24)",
+                MAX_ANGLE_SAMPLES.max(64 * x.len()),
+                x.len()
+            ),
+        ));
+    }
+    let m = m_f as usize;
     let mut samples = Vec::with_capacity(m);
     let mut times = Vec::with_capacity(m);
     for j in 0..m {

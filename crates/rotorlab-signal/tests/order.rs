@@ -370,3 +370,31 @@ fn keyphasor_and_order_errors() {
     let e = order_track(&sig, &model, &o).unwrap_err().to_string();
     assert!(e.contains("cannot resolve order 40"), "{e}");
 }
+
+/// QA B1: a constant-speed angle model at 1e30 rpm (or any speed above fs/2) over a 1 s record
+/// at 1 kHz is refused with a typed `speed` error instead of allocating 1e28 × samples per
+/// revolution (it panicked with a capacity overflow), as is 600 Hz; 499 Hz (under fs/2) passes,
+/// and an angle signal beyond the size limit is refused as `samples_per_rev`.
+#[test]
+fn resample_angle_refuses_absurd_sizes() {
+    use rotorlab_signal::order::{AngleModel, resample_angle};
+    let fs = 1000.0;
+    let x: Vec<f64> = (0..1000).map(|i| (i as f64 * 0.1).sin()).collect();
+    let t1 = 0.999;
+    let model =
+        |hz: f64| AngleModel::new(vec![0.0, t1], vec![0.0, 2.0 * PI * hz * t1], false).unwrap();
+    for hz in [1e30 / 60.0, 600.0] {
+        match resample_angle(&x, fs, 0.0, &model(hz), 8) {
+            Err(rotorlab_signal::SignalError::Invalid { field, .. }) => assert_eq!(field, "speed"),
+            other => panic!("{hz}: {:?}", other.map(|a| a.samples.len())),
+        }
+    }
+    assert!(resample_angle(&x, fs, 0.0, &model(499.0), 8).is_ok());
+    // 400 revolutions × 2^17 samples per revolution = 5.2e7 > 2^24
+    match resample_angle(&x, fs, 0.0, &model(400.0), 1 << 17) {
+        Err(rotorlab_signal::SignalError::Invalid { field, .. }) => {
+            assert_eq!(field, "samples_per_rev")
+        }
+        other => panic!("{:?}", other.map(|a| a.samples.len())),
+    }
+}

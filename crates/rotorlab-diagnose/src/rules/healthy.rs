@@ -1,10 +1,15 @@
 //! The healthy verdict, decided after every fault rule: a machine is called healthy only when
 //! no fault reaches [`HEALTHY_MAX`] and no point is in zone C/D or above a limit. Its
 //! confidence is 1 − (the strongest fault's confidence), lowered when the severity could not be
-//! assessed (× 0.8) or the levels are unknown (× 0.6). When the severity is alarming but no rule
+//! assessed (× 0.8) or the levels are unknown (× 0.75), and at most 0.5 when a record's 1X was
+//! not found near the given speed (`speed_not_confirmed`). When the severity is alarming but no rule
 //! explains it, the finding is `unidentified` instead.
 
 use super::{Evidence, Finding, HEALTHY_MAX, verdict};
+
+/// Cap of the healthy confidence when a record's 1X was not found near the given speed
+/// (warning `speed_not_confirmed`): "possible, medium confidence".
+pub const UNCONFIRMED_CAP: f64 = 0.5;
 
 /// The healthy (or unidentified) finding, if it applies.
 pub fn decide(e: &Evidence, faults: &[Finding]) -> Option<Finding> {
@@ -81,7 +86,27 @@ pub fn decide(e: &Evidence, faults: &[Finding]) -> Option<Finding> {
         q *= 0.75;
         against.push("the vibration levels are not known at every point (channel units)".into());
     }
-    let c = ((1.0 - m) * q * 1000.0).round() / 1000.0;
+    let mut c = ((1.0 - m) * q * 1000.0).round() / 1000.0;
+    // a record whose 1X was not found near the given speed: the nX lines the rules looked at
+    // may not be the shaft's, so "no fault" is not shown
+    let unconfirmed: Vec<&str> = e
+        .points
+        .iter()
+        .filter(|p| {
+            p.now()
+                .warnings
+                .iter()
+                .any(|w| w.code == "speed_not_confirmed")
+        })
+        .map(|p| p.name.as_str())
+        .collect();
+    if !unconfirmed.is_empty() && c > UNCONFIRMED_CAP {
+        c = UNCONFIRMED_CAP;
+        against.push(format!(
+            "no 1X line near the given speed at {} (speed_not_confirmed): the shaft lines may have been looked for at the wrong frequencies; at most {UNCONFIRMED_CAP:.2}",
+            unconfirmed.join(", ")
+        ));
+    }
     Some(Finding {
         fault: "healthy".into(),
         confidence: c,
