@@ -697,7 +697,17 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
             ps.push(l.path);
             recs.push(f);
         }
-        let a = assess(case, p, &recs[current])?;
+        let mut a = assess(case, p, &recs[current])?;
+        if recs[current]
+            .warnings
+            .iter()
+            .any(|w| w.code == "clipped_signal")
+        {
+            for x in a.iter_mut().filter(|x| x.value.is_some()) {
+                x.criterion
+                    .push_str("; clipped record: the value is a lower bound");
+            }
+        }
         let (sig, note) = significance(p, &recs[current], baseline.map(|b| &recs[b]), &a);
         severity.extend(a);
         points.push(PointData {

@@ -496,6 +496,7 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
         setup.sensor_kind
     };
     let si = if known { sig.meta.unit.si_factor } else { 1.0 };
+    check_samples(sig, &setup.label, si, known, &mut warnings)?;
     let n = nfft_for(
         sig.fs_hz,
         setup.speed_hz,
@@ -591,6 +592,78 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
         ));
     }
     Ok(f)
+}
+
+/// Fraction of the samples at the record's extreme values above which the record is taken as
+/// clipped (`clipped_signal`): 1 % (a vibration signal reaches its extremes a few times; a
+/// clipped one sits on them).
+pub const CLIPPED_FRACTION: f64 = 0.01;
+
+/// Standard deviation, in SI units (m/s², m/s, m), below which a channel is dead: 1e-12.
+pub const DEAD_SI: f64 = 1e-12;
+
+/// Refuse a record whose samples overflow (values beyond 1e150, whose squares overflow) or whose channel
+/// is dead (constant, all zero, or a standard deviation below [`DEAD_SI`] in SI units, or below
+/// 1e-12 of its mean for unknown units): there is nothing to diagnose. Warn `clipped_signal`
+/// when more than [`CLIPPED_FRACTION`] of the samples sit at the record's extreme values.
+fn check_samples(
+    sig: &Signal,
+    label: &str,
+    si: f64,
+    known: bool,
+    warnings: &mut Vec<Warning>,
+) -> Result<()> {
+    let x = &sig.samples;
+    let n = x.len().max(1) as f64;
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    let scale = lo.abs().max(hi.abs());
+    if !(scale <= 1e150) {
+        return Err(DiagnoseError::invalid(
+            "signal",
+            format!(
+                "{label}: the samples overflow (values up to {scale:.3e} {}; beyond 1e150 their squares, and so the spectra, overflow): check the unit and the scaling of the file",
+                sig.meta.unit.symbol
+            ),
+        ));
+    }
+    // mean and standard deviation scaled by the largest value (no underflow at 1e-300)
+    let s = if scale > 0.0 { scale } else { 1.0 };
+    let mean = x.iter().map(|v| v / s).sum::<f64>() / n;
+    let ms = x.iter().map(|v| (v / s - mean).powi(2)).sum::<f64>() / n;
+    let (mean, ms) = (mean * s, ms.sqrt() * s);
+    let sd = ms;
+    let dead = if known {
+        sd * si < DEAD_SI
+    } else {
+        sd <= 1e-12 * mean.abs() || sd < 1e-200
+    };
+    if dead || hi == lo {
+        return Err(DiagnoseError::invalid(
+            "signal",
+            format!(
+                "{label}: dead_channel: the channel carries no vibration (standard deviation {sd:.3e} {} about a mean of {mean:.4e} {}): check the transducer, its cable and the channel's scaling",
+                sig.meta.unit.symbol, sig.meta.unit.symbol
+            ),
+        ));
+    }
+    let tol = 1e-9 * (hi - lo);
+    let at_lo = x.iter().filter(|v| **v <= lo + tol).count() as f64 / n;
+    let at_hi = x.iter().filter(|v| **v >= hi - tol).count() as f64 / n;
+    if at_lo.max(at_hi) > CLIPPED_FRACTION {
+        warnings.push(Warning::new(
+            "clipped_signal",
+            format!(
+                "{label}: {:.1} % of the samples sit at the record's extreme values ({lo} / {hi} {}): the signal looks clipped (transducer or acquisition range); levels and severity are lower bounds and clipping adds harmonics",
+                (at_lo + at_hi) * 100.0,
+                sig.meta.unit.symbol
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn band(want: (f64, f64), fs: f64, label: &str, warnings: &mut Vec<Warning>) -> (f64, f64) {
@@ -1349,5 +1422,57 @@ mod tests {
             }
         }
         assert!(from_signal(&sig, &setup(1270.0)).is_ok());
+    }
+
+    /// QA A4–A6: a sine clipped at 70 % of its peak spends 1 − (2/π) asin(0.7) = 50.64 % of the
+    /// time at ±0.7 A (closed form): `clipped_signal` states it (±0.5 %), and an unclipped sine
+    /// plus noise has no such warning. All-zero, constant, 1e-300-scaled channels are refused as
+    /// `dead_channel` (field `signal`); values × 1e300 as overflowing (they read "healthy").
+    #[test]
+    fn clipped_dead_and_overflowing_channels() {
+        let fs = 2560.0;
+        let pure: Vec<f64> = (0..51_200)
+            .map(|i| 4.0 * (2.0 * PI * 25.0 * i as f64 / fs).sin())
+            .collect();
+        let clipped: Vec<f64> = pure.iter().map(|v| v.clamp(-2.8, 2.8)).collect();
+        let mk = |x: Vec<f64>| Signal::new("v", x, fs, EngUnit::parse("mm/s").unwrap()).unwrap();
+        let f = from_signal(&mk(clipped), &setup(25.0)).unwrap();
+        let w = f
+            .warnings
+            .iter()
+            .find(|w| w.code == "clipped_signal")
+            .unwrap_or_else(|| panic!("{:?}", f.warnings));
+        let want = (1.0 - 2.0 / PI * 0.7f64.asin()) * 100.0;
+        let got: f64 = w
+            .message
+            .split(" % ")
+            .next()
+            .unwrap()
+            .rsplit(' ')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!((got - want).abs() < 0.5, "{got} vs {want}: {}", w.message);
+        let f = from_signal(
+            &mk(noisy(fs, 51_200, &[(25.0, 2.0)], 0.05, 1)),
+            &setup(25.0),
+        )
+        .unwrap();
+        assert!(!f.warnings.iter().any(|w| w.code == "clipped_signal"));
+        for (x, what) in [
+            (vec![0.0; 25_600], "dead_channel"),
+            (vec![3.5; 25_600], "dead_channel"),
+            (pure.iter().map(|v| v * 1e-300).collect(), "dead_channel"),
+            (pure.iter().map(|v| v * 1e300).collect(), "overflow"),
+        ] {
+            match from_signal(&mk(x), &setup(25.0)) {
+                Err(DiagnoseError::Invalid { field, message }) => {
+                    assert_eq!(field, "signal");
+                    assert!(message.contains(what), "{message}");
+                }
+                other => panic!("{what}: {:?}", other.map(|f| f.speed_rpm)),
+            }
+        }
     }
 }
