@@ -702,6 +702,15 @@ impl Case {
                 "give both machine.line_frequency and machine.poles for the motor frequencies",
             ));
         }
+        if let Some(p) = machine.poles
+            && (p == 0 || !p.is_multiple_of(2))
+        {
+            // QA: 3 poles read "no induction-motor frequencies (give … machine.poles)"
+            return Err(DiagnoseError::invalid(
+                "machine.poles",
+                format!("{p} poles: the number of poles must be even and at least 2"),
+            ));
+        }
         let mut bearings = Vec::new();
         for (i, b) in f.bearings.iter().enumerate() {
             let field = format!("bearings[{i}] ({})", b.name);
@@ -858,7 +867,7 @@ impl Case {
             }
             let mut records = Vec::new();
             for (k, (rf, r)) in list.into_iter().enumerate() {
-                records.push(record(&base, &rf, r, k, p.sensor)?);
+                records.push(record(&base, &rf, r, k)?);
             }
             points.push(Point {
                 name: p.name.clone(),
@@ -931,7 +940,7 @@ impl Case {
     }
 }
 
-fn record(base: &Path, field: &str, r: &RecordFile, k: usize, sensor: Sensor) -> Result<Record> {
+fn record(base: &Path, field: &str, r: &RecordFile, k: usize) -> Result<Record> {
     let source = match (&r.signal, &r.spectrum) {
         (Some(_), Some(_)) => {
             return Err(DiagnoseError::invalid(
@@ -981,7 +990,6 @@ fn record(base: &Path, field: &str, r: &RecordFile, k: usize, sensor: Sensor) ->
             ));
         }
     };
-    let _ = sensor;
     let speed = match r.speed.as_deref().map(str::trim) {
         None => SpeedSpec::Default,
         Some("file") => SpeedSpec::File,

@@ -126,6 +126,52 @@ struct Loaded {
     speed_source: String,
 }
 
+/// The point's transducer against the record's unit. A proximity probe measures
+/// displacement, and a velocity pickup cannot deliver acceleration: those mismatches are
+/// errors (a casing record graded against shaft limits, or the reverse). A casing record in a
+/// unit other than its transducer's — an accelerometer exported as velocity by the data
+/// collector — is accepted with the warning `sensor_unit_differs`: such a record was
+/// integrated, and the envelope analysis needs the acceleration.
+fn check_sensor(point: &str, sensor: Sensor, l: &Loaded) -> Result<Option<Warning>> {
+    let (kind, unit) = match (&l.signal, &l.spectrum) {
+        (Some(s), _) => (s.meta.unit.kind, s.meta.unit.symbol.clone()),
+        (None, Some(sp)) => match EngUnit::parse(&sp.units) {
+            Ok(u) => (u.kind, u.symbol),
+            Err(_) => return Ok(None),
+        },
+        (None, None) => return Ok(None),
+    };
+    let own = sensor_kind(sensor);
+    if !matches!(
+        kind,
+        Kind::Acceleration | Kind::Velocity | Kind::Displacement
+    ) || kind == own
+    {
+        return Ok(None);
+    }
+    let name = match sensor {
+        Sensor::Accelerometer => "an accelerometer",
+        Sensor::Velocity => "a velocity pickup",
+        Sensor::Proximity => "a proximity probe",
+    };
+    let refused =
+        sensor == Sensor::Proximity || (sensor == Sensor::Velocity && kind == Kind::Acceleration);
+    if refused {
+        return Err(DiagnoseError::invalid(
+            format!("{point}.sensor"),
+            format!(
+                "the record is in {unit} ({kind:?}), which {name} does not measure: give the sensor that made the record (a proximity probe measures displacement, µm or mil)"
+            ),
+        ));
+    }
+    Ok(Some(Warning::new(
+        "sensor_unit_differs",
+        format!(
+            "{point}: the record is in {unit} ({kind:?}) but the sensor is {name}: it was converted by the acquisition; the envelope analysis of bearing defects needs the acceleration and is not made"
+        ),
+    )))
+}
+
 fn rpm_of_file(sig: &Signal) -> Option<f64> {
     sig.meta.file_rpm.filter(|r| r.is_finite() && *r > 0.0)
 }
@@ -639,6 +685,9 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
         for (k, r) in p.records.iter().enumerate() {
             let field = format!("points[{i}] ({}).records[{k}]", p.name);
             let l = load_record(m, &field, r)?;
+            if let Some(w) = check_sensor(&format!("points[{i}] ({})", p.name), p.sensor, &l)? {
+                warnings.push(w);
+            }
             if l.speed_source == "nominal" {
                 warnings.push(Warning::new(
                     "nominal_speed",
@@ -650,6 +699,15 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
             }
             let speed_hz = l.speed_rpm / 60.0;
             let comps = components(case, &p.name, speed_hz);
+            if let (Some(lf), Some(poles)) = (m.line_frequency_hz, m.poles)
+                && let Err(e) = frequencies::motor_frequencies(lf, poles, speed_hz, m.rotor_bars)
+            {
+                // QA: a speed above synchronous read "give machine.line_frequency and poles"
+                warnings.push(Warning::new(
+                    "motor_frequencies_not_computed",
+                    format!("{} {}: no motor frequencies: {e}", p.name, r.label),
+                ));
+            }
             let bearings: Vec<BearingLines> = case
                 .bearings
                 .iter()

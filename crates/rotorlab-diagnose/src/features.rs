@@ -473,6 +473,10 @@ fn motion_spectra(raw: &Spectrum, kind: Kind, si: f64) -> (Spectrum, Spectrum) {
     (vel, disp)
 }
 
+/// The fewest shaft revolutions a record must hold to be diagnosed (a Hann frame of r
+/// revolutions has lines r per order apart; 0.5X, 1X and 1.5X need about 2 lines each).
+pub const MIN_REVOLUTIONS: f64 = 4.0;
+
 /// Features of a time signal.
 pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> {
     let mut warnings = sig.warnings.clone();
@@ -497,6 +501,20 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
     };
     let si = if known { sig.meta.unit.si_factor } else { 1.0 };
     check_samples(sig, &setup.label, si, known, &mut warnings)?;
+    // a Hann frame separates lines about 2 bins apart: 0.5X, 1X and 1.5X need at least
+    // MIN_REVOLUTIONS revolutions (QA: 1.25 revolutions read 0.5X, 1X and 1.5X from one bin
+    // and used "half-order lines" as evidence)
+    let revolutions = sig.len() as f64 / sig.fs_hz * setup.speed_hz;
+    if revolutions < MIN_REVOLUTIONS {
+        return Err(DiagnoseError::invalid(
+            format!("{}: signal", setup.label),
+            format!(
+                "the record holds {revolutions:.2} shaft revolutions ({:.3} s at {:.1} rpm); at least {MIN_REVOLUTIONS} are needed to separate 0.5X, 1X and 1.5X (a few tens give a usable spectrum)",
+                sig.len() as f64 / sig.fs_hz,
+                setup.speed_hz * 60.0
+            ),
+        ));
+    }
     let n = nfft_for(
         sig.fs_hz,
         setup.speed_hz,

@@ -245,3 +245,127 @@ fn orbit_loops_and_ellipticity() {
     assert!(!shape(0.3, "b03").inner_loops);
     assert!(shape(0.7, "b07").inner_loops);
 }
+
+/// The point's sensor is checked against the record's unit (QA: it was never read). A proximity
+/// probe on a velocity record (casing data graded against shaft limits) and a velocity pickup
+/// on an acceleration record are refused naming `points[0] (p).sensor`; an accelerometer point
+/// whose record is in mm/s (integrated by the collector) is assessed with the warning
+/// `sensor_unit_differs`, and a velocity point in mm/s gives none.
+#[test]
+fn sensor_against_the_record_unit() {
+    let d = dir("sensor_check");
+    let v = record(
+        &d,
+        "v.csv",
+        2560.0,
+        8.0,
+        1500.0,
+        &[ch("v", "mm/s", vec![ord(1.0, 1.0, 0.0)], 0.05)],
+        false,
+        5,
+    );
+    let a = record(
+        &d,
+        "a.csv",
+        2560.0,
+        8.0,
+        1500.0,
+        &[ch("a", "g", vec![ord(1.0, 0.1, 0.0)], 0.001)],
+        false,
+        5,
+    );
+    let case = |name: &str, sensor: &str, sig: &str| {
+        let p = d.join(name);
+        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"{sensor}\"\nsignal = \"{sig}\"\nspeed = \"1500 rpm\"\n")).unwrap();
+        Case::read(&p, None).unwrap()
+    };
+    for (sensor, sig) in [
+        ("proximity", format!("{v}:v")),
+        ("velocity", format!("{a}:a")),
+    ] {
+        let e = diagnose_case(&case("bad.toml", sensor, &sig))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("points[0] (p).sensor") && e.contains("does not measure"),
+            "{sensor}: {e}"
+        );
+    }
+    let r = diagnose_case(&case("acc.toml", "accelerometer", &format!("{v}:v"))).unwrap();
+    assert!(r.warnings.iter().any(|w| w.code == "sensor_unit_differs"));
+    assert_eq!(r.severity[0].zone, "A");
+    let r = diagnose_case(&case("vel.toml", "velocity", &format!("{v}:v"))).unwrap();
+    assert!(!r.warnings.iter().any(|w| w.code == "sensor_unit_differs"));
+}
+
+/// Motor data that cannot be right is said so (QA: both read "no induction-motor frequencies
+/// (give machine.line_frequency and machine.poles)" although both were given): 3 poles is an
+/// error naming machine.poles; a shaft at 1520 rpm, above the 1500 rpm synchronous speed of a
+/// 4-pole motor on 50 Hz, gives the warning `motor_frequencies_not_computed` with the reason.
+#[test]
+fn impossible_motor_data_is_named() {
+    let d = dir("motor_data");
+    let v = record(
+        &d,
+        "v.csv",
+        2560.0,
+        8.0,
+        1520.0,
+        &[ch("v", "mm/s", vec![ord(1.0, 1.0, 0.0)], 0.05)],
+        false,
+        5,
+    );
+    let case = |name: &str, poles: u32| {
+        let p = d.join(name);
+        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\nline_frequency = \"50 Hz\"\npoles = {poles}\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"velocity\"\nsignal = \"{v}:v\"\nspeed = \"1520 rpm\"\n")).unwrap();
+        Case::read(&p, None)
+    };
+    let e = case("p3.toml", 3).unwrap_err().to_string();
+    assert!(
+        e.contains("machine.poles") && e.contains("must be even"),
+        "{e}"
+    );
+    let r = diagnose_case(&case("p4.toml", 4).unwrap()).unwrap();
+    let w = r
+        .warnings
+        .iter()
+        .find(|w| w.code == "motor_frequencies_not_computed")
+        .expect("warning");
+    assert!(
+        w.message.contains("not below the synchronous speed"),
+        "{}",
+        w.message
+    );
+}
+
+/// A record of 1.25 revolutions (0.05 s at 1500 rpm) is refused with the count (QA: its 0.5X,
+/// 1X and 1.5X came from one bin and "half-order lines" was evidence); 0.2 s (5 revolutions)
+/// is diagnosed.
+#[test]
+fn records_of_a_few_revolutions_are_refused() {
+    let d = dir("short_rev");
+    for (secs, ok) in [(0.05, false), (0.2, true)] {
+        let v = record(
+            &d,
+            &format!("v{secs}.csv"),
+            2560.0,
+            secs,
+            1500.0,
+            &[ch("v", "mm/s", vec![ord(1.0, 1.0, 0.0)], 0.05)],
+            false,
+            5,
+        );
+        let p = d.join("c.toml");
+        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"velocity\"\nsignal = \"{v}:v\"\nspeed = \"1500 rpm\"\n")).unwrap();
+        let r = diagnose_case(&Case::read(&p, None).unwrap());
+        if ok {
+            assert!(r.is_ok(), "{:?}", r.err());
+        } else {
+            let e = r.unwrap_err().to_string();
+            assert!(
+                e.contains("1.25 shaft revolutions") && e.contains("at least 4"),
+                "{e}"
+            );
+        }
+    }
+}

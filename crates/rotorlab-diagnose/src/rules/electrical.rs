@@ -53,8 +53,7 @@ pub struct MotorElectrical;
 #[derive(Debug, Clone, Copy)]
 pub struct RotorBar;
 
-const NO_MOTOR: &str =
-    "no induction-motor frequencies (give machine.line_frequency and machine.poles)";
+const NO_MOTOR: &str = "no induction-motor frequencies (give machine.line_frequency and machine.poles; when they are given, the warning motor_frequencies_not_computed says why)";
 
 impl Rule for MotorElectrical {
     fn fault(&self) -> &'static str {
