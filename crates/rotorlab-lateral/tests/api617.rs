@@ -87,6 +87,25 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
+/// The journal loads behind the API unbalance are the rotor's weight on its bearings: a stiff
+/// seal at the disk (10 × a bearing's stiffness) takes none of it (QA: in ROSS's compressor
+/// example the seals took 55 % of the weight, and the unbalance came out that much low). The
+/// journals carry the disk's weight to 1e-12 with and without the seal.
+#[test]
+fn seals_take_no_share_of_the_journal_loads() {
+    for extra in [
+        "",
+        "[[seals]]\nname = \"eye\"\nz = \"0.4 m\"\nk = \"1e8 N/m\"\n",
+    ] {
+        let m = model(extra);
+        let opts = Api617Options::from_model(&m).unwrap();
+        let r = api617(&m, &opts).unwrap();
+        let w: f64 = r.journals.iter().map(|j| j.w_kg).sum();
+        assert!(rel(w, M) < 1e-12, "{extra}: {w}");
+        assert_eq!(r.journals.len(), 2, "{:?}", r.journals);
+    }
+}
+
 #[test]
 fn jeffcott_api_analysis_matches_closed_forms() {
     let m = model("");

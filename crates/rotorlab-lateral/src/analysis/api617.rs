@@ -473,8 +473,15 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
             let z = model.nodes_z[b.node];
             (a.0.min(z), a.1.max(z))
         });
-    // 1. journal loads
-    let st = static_analysis(model, &StaticOptions::default())?;
+    // 1. journal loads: the rotor's weight on its bearings. Seals and cross-couplings are
+    // left out: their stiffness is a dynamic coefficient at the operating pressure, not a
+    // support of the rotor at rest (QA: in ROSS's compressor example the seals took 55 % of
+    // the weight and the API unbalance came out that much low)
+    let mut on_bearings = model.clone();
+    on_bearings
+        .connections
+        .retain(|c| matches!(c.kind, ConnectionKind::Bearing | ConnectionKind::Support));
+    let st = static_analysis(&on_bearings, &StaticOptions::default())?;
     warnings.extend(st.warnings.iter().cloned());
     let journals: Vec<JournalLoad> = st
         .bearings
