@@ -782,6 +782,10 @@ speed = "1500 rpm"
         ),
     );
     ranks_first(&r, "gear");
+    // eight distinct sideband lines: the ±3×mate candidates (575 ∓ 25.75 Hz) fall on the ±1X
+    // lines (550, 600 Hz) and count once (QA: they were counted twice)
+    let ev = r.faults[0].evidence.join(" | ");
+    assert!(ev.contains("8 of 12 sidebands present"), "{ev}");
 }
 
 /// Vane pass (Mitchell; Adams ch. 9): a 7-vane pump at 2980 rpm whose vane-pass line (347.7 Hz,

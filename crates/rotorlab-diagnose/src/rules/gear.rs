@@ -9,6 +9,7 @@
 //! both sides, 2×GMF present. Not assessed without `[[gears]]`.
 
 use super::{Evidence, Outcome, Rule, Scorer, keep_best, ramp, ramp_log, significance};
+use crate::features::Line;
 
 /// The gear rule.
 #[derive(Debug, Clone, Copy)]
@@ -50,7 +51,17 @@ impl Rule for Gear {
                     .iter()
                     .filter(|l| l.label.starts_with(&format!("{gmf_label} ")))
                     .collect();
-                let present: Vec<_> = sb.iter().filter(|l| l.present()).collect();
+                // one spectral line counts once: with mate/shaft speed ratios near 3 the ±3×mate
+                // candidates fall on the ±1X lines (QA: "6 of 12" for 4 sidebands)
+                let mut present: Vec<&&Line> = Vec::new();
+                for l in sb.iter().filter(|l| l.present()) {
+                    if !present
+                        .iter()
+                        .any(|q| (q.frequency_hz - l.frequency_hz).abs() <= 1e-9 * l.frequency_hz)
+                    {
+                        present.push(l);
+                    }
+                }
                 let max_ratio = present
                     .iter()
                     .map(|l| l.amplitude / gmf.amplitude)
