@@ -477,6 +477,51 @@ fn motion_spectra(raw: &Spectrum, kind: Kind, si: f64) -> (Spectrum, Spectrum) {
 /// revolutions has lines r per order apart; 0.5X, 1X and 1.5X need about 2 lines each).
 pub const MIN_REVOLUTIONS: f64 = 4.0;
 
+/// How far the running speed may drift over a record before it is reported
+/// (`speed_varies`), relative.
+pub const SPEED_DRIFT: f64 = 0.02;
+
+/// The running speed at the start and at the end of a record: the largest line within ±25 %
+/// of the given speed in the first and in the last quarter. When both stand out (8× their
+/// floor), are of a size (within 3×) and differ by more than [`SPEED_DRIFT`], the warning `speed_varies` names them (a
+/// run-up or coast-down smears every order line of a fixed-frequency spectrum; QA: a 1500 →
+/// 1800 rpm record gave a 1X of a tenth of its size and 115° phase scatter without a word).
+fn speed_drift(sig: &Signal, setup: &RecordSetup, o: &SpectrumOptions) -> Result<Option<Warning>> {
+    let q = sig.len() / 4;
+    let fr = setup.speed_hz;
+    // a quarter must resolve the search: 16 revolutions at least
+    if (q as f64) / sig.fs_hz * fr < 16.0 {
+        return Ok(None);
+    }
+    let mut at = Vec::new();
+    for part in [&sig.samples[..q], &sig.samples[sig.len() - q..]] {
+        let oq = SpectrumOptions {
+            nfft: o.nfft.min(q),
+            ..*o
+        };
+        let sp = amplitude_spectrum(part, sig.fs_hz, &sig.meta.unit.symbol, &oq)?;
+        match line_at(&sp, "1X", fr, 0.25) {
+            Some(l) if l.peak && l.prominence >= 8.0 => at.push((l.frequency_hz, l.amplitude)),
+            _ => return Ok(None),
+        }
+    }
+    let ((a, amp_a), (b, amp_b)) = (at[0], at[1]);
+    // the same component at both ends (a run-up changes the 1X by far less than 3×): two
+    // different lines of a record with a weak 1X are not a drift
+    if ((b - a) / fr).abs() <= SPEED_DRIFT || !(amp_a / amp_b > 1.0 / 3.0 && amp_a / amp_b < 3.0) {
+        return Ok(None);
+    }
+    Ok(Some(Warning::new(
+        "speed_varies",
+        format!(
+            "{}: the running speed drifts over the record, from about {:.1} rpm in its first quarter to {:.1} rpm in its last: the order lines are smeared and their levels low; analyse a steady part, or order-track with a keyphasor",
+            setup.label,
+            a * 60.0,
+            b * 60.0
+        ),
+    )))
+}
+
 /// Features of a time signal.
 pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> {
     let mut warnings = sig.warnings.clone();
@@ -580,6 +625,9 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
     };
     let mut f = spectral_features(analysis, setup, levels, warnings)?;
     f.duration_s = Some(sig.len() as f64 / sig.fs_hz);
+    if let Some(w) = speed_drift(sig, setup, &o)? {
+        f.warnings.push(w);
+    }
     // phase vectors
     let revs = sig.duration_s() * setup.speed_hz;
     if revs >= 16.0 {

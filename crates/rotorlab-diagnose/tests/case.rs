@@ -369,3 +369,45 @@ fn records_of_a_few_revolutions_are_refused() {
         }
     }
 }
+
+/// A run-up within the record (1500 → 1800 rpm over 16 s, a 1X of 3 mm/s RMS) gives the
+/// warning `speed_varies` with the speeds near the start and the end (each quarter's 1X within
+/// 2 % of the instantaneous speed at its middle: 1537.5 and 1762.5 rpm); the same tone at a
+/// steady 1500 rpm gives none.
+#[test]
+fn speed_drift_within_a_record_is_warned_about() {
+    let d = dir("speed_drift");
+    let fs = 2560.0;
+    let secs = 16.0;
+    let n = (fs * secs) as usize;
+    for (name, rpm1) in [("sweep.csv", 1800.0), ("steady.csv", 1500.0)] {
+        let (f0, f1) = (25.0, rpm1 / 60.0);
+        let mut text = String::from("time (s),v (mm/s)\n");
+        for i in 0..n {
+            let t = i as f64 / fs;
+            // phase of a linear chirp f(t) = f0 + (f1 - f0) t / T
+            let ph = 2.0 * std::f64::consts::PI * (f0 * t + 0.5 * (f1 - f0) * t * t / secs);
+            text.push_str(&format!("{t},{}\n", 3.0 * 2f64.sqrt() * ph.sin()));
+        }
+        let f = d.join(name);
+        std::fs::write(&f, text).unwrap();
+        let p = d.join("c.toml");
+        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"velocity\"\nsignal = \"{}:v\"\nspeed = \"1500 rpm\"\n", f.display())).unwrap();
+        let r = diagnose_case(&Case::read(&p, None).unwrap()).unwrap();
+        let w = r.warnings.iter().find(|w| w.code == "speed_varies");
+        if rpm1 > 1500.0 {
+            let w = w.expect("speed_varies");
+            let nums: Vec<f64> = w
+                .message
+                .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+                .filter_map(|t| t.parse().ok())
+                .filter(|v| *v > 1000.0)
+                .collect();
+            assert!(nums.len() >= 2, "{}", w.message);
+            assert!((nums[0] / 1537.5 - 1.0).abs() < 0.02, "{}", w.message);
+            assert!((nums[1] / 1762.5 - 1.0).abs() < 0.02, "{}", w.message);
+        } else {
+            assert!(w.is_none(), "{w:?}");
+        }
+    }
+}
