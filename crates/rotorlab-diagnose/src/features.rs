@@ -735,12 +735,15 @@ fn check_samples(
 fn band(want: (f64, f64), fs: f64, label: &str, warnings: &mut Vec<Warning>) -> (f64, f64) {
     let (lo, mut hi) = want;
     if hi > 0.45 * fs {
-        hi = 0.45 * fs;
+        // 6 significant digits: a sample rate from a CSV time column carries round-off
+        hi = crate::severity::round_significant(0.45 * fs, 6);
         warnings.push(Warning::new(
             "band_truncated",
             format!(
-                "{label}: the sample rate {fs} Hz cannot cover the {}–{} Hz band; the level is taken up to {hi} Hz",
-                want.0, want.1
+                "{label}: the sample rate {} Hz cannot cover the {}–{} Hz band; the level is taken up to {hi} Hz",
+                crate::severity::round_significant(fs, 6),
+                want.0,
+                want.1
             ),
         ));
     }

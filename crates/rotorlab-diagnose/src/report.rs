@@ -81,7 +81,7 @@ pub fn text(d: &Diagnosis) -> String {
                     " (boundaries {})",
                     a.boundaries
                         .iter()
-                        .map(|b| format!("{b}"))
+                        .map(|b| format!("{}", crate::severity::round_significant(*b, 6)))
                         .collect::<Vec<_>>()
                         .join("/")
                 ),
@@ -161,7 +161,11 @@ pub fn text(d: &Diagnosis) -> String {
             let lv = &f.levels;
             let mut lev = Vec::new();
             if let (Some(v), Some((lo, hi))) = (lv.velocity_rms_mm_s, lv.velocity_band_hz) {
-                lev.push(format!("{v:.3} mm/s RMS ({lo}–{hi} Hz)"));
+                lev.push(format!(
+                    "{v:.3} mm/s RMS ({}–{} Hz)",
+                    crate::severity::round_significant(lo, 6),
+                    crate::severity::round_significant(hi, 6)
+                ));
             }
             if let Some(v) = lv.displacement_pk_pk_um {
                 lev.push(format!("{v:.1} um pk-pk"));

@@ -141,9 +141,46 @@ impl Assessment {
 }
 
 /// The index of the zone of `value` between ascending `boundaries`: the number of boundaries
-/// ≤ value (equal belongs to the higher zone).
+/// ≤ value (equal belongs to the higher zone). Value and boundaries are compared at
+/// [`ZONE_DIGITS`] significant digits, so that the round-off of a computed level
+/// (4.499999999999994 mm/s for 4.5) does not put it below the boundary it equals (QA: printed
+/// 4.500 and graded C under "a value equal to a boundary belongs to the higher zone").
 pub fn zone_index(value: f64, boundaries: &[f64]) -> usize {
-    boundaries.iter().filter(|b| value >= **b).count()
+    let v = round_significant(value, ZONE_DIGITS);
+    boundaries
+        .iter()
+        .filter(|b| v >= round_significant(**b, ZONE_DIGITS))
+        .count()
+}
+
+/// Significant digits at which values meet zone boundaries (far below any measurement's
+/// precision, far above floating-point round-off).
+pub const ZONE_DIGITS: i32 = 9;
+
+/// `x` rounded to `digits` significant digits.
+pub fn round_significant(x: f64, digits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}
+
+#[cfg(test)]
+mod zone_tests {
+    use super::*;
+
+    /// Round-off below a boundary belongs to the boundary (4.499999999999994 → zone of 4.5);
+    /// a real difference of 1e-6 does not.
+    #[test]
+    fn round_off_at_a_boundary() {
+        let b = [2.8, 4.5];
+        assert_eq!(zone_index(4.499999999999994, &b), 2);
+        assert_eq!(zone_index(4.5, &b), 2);
+        assert_eq!(zone_index(4.499999, &b), 1);
+        assert_eq!(zone_index(2.7999999999999994, &b), 1);
+        assert_eq!(zone_index(0.0, &b), 0);
+    }
 }
 
 fn letters() -> Vec<String> {
@@ -274,7 +311,11 @@ pub fn iso20816_3(
     let mut out = vec![graded(
         spec(
             Measure::VelocityRms,
-            format!("broadband velocity {lo}–{hi} Hz, {what}"),
+            format!(
+                "broadband velocity {}–{} Hz, {what}",
+                round_significant(lo, 6),
+                round_significant(hi, 6)
+            ),
         ),
         levels.velocity_rms_mm_s,
         iso20816::velocity_boundaries_mm_s(g, s).to_vec(),
@@ -284,7 +325,11 @@ pub fn iso20816_3(
         out.push(graded(
             spec(
                 Measure::DisplacementRms,
-                format!("broadband displacement {lo}–{hi} Hz (machines at 120–600 rpm), {what}"),
+                format!(
+                    "broadband displacement {}–{} Hz (machines at 120–600 rpm), {what}",
+                    round_significant(lo, 6),
+                    round_significant(hi, 6)
+                ),
             ),
             levels.displacement_rms_um,
             iso20816::displacement_boundaries_um(g, s).to_vec(),
