@@ -444,3 +444,19 @@ fn model_warnings_reach_the_json() {
         .count();
     assert_eq!(n, 3, "{}", v["warnings"]);
 }
+
+/// A missing input file is reported once, with its path (QA: "x.csv: No such file or directory
+/// (os error 2): No such file or directory (os error 2)"), exit 2.
+#[test]
+fn a_missing_file_is_reported_once() {
+    let (code, _, err) = run(&[
+        "diagnose",
+        "--record",
+        "no-such-file.csv",
+        "--speed",
+        "1500rpm",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("no-such-file.csv"), "{err}");
+    assert_eq!(err.matches("os error 2").count(), 1, "{err}");
+}

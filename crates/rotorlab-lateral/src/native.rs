@@ -1373,6 +1373,17 @@ pub fn parse(text: &str, file: &str) -> Result<RotorModel, LateralError> {
             ""
         }
     };
+    // a JSON document that is not an object (an array, a number) is not a model; parsed as
+    // TOML it gave "unclosed table" (QA)
+    if file.to_ascii_lowercase().ends_with(".json")
+        && !text.trim_start().starts_with('{')
+        && serde_json::from_str::<serde_json::Value>(text).is_ok()
+    {
+        return Err(LateralError::Parse {
+            file: file.to_string(),
+            message: "not a valid model file: the file is JSON but not an object; a model in JSON is one object ({ \"shaft\": [...], \"bearings\": [...] }, as `rotorlab convert` writes it)".into(),
+        });
+    }
     let raw: RawModel = if text.trim_start().starts_with('{') {
         serde_json::from_str(text).map_err(|e| LateralError::Parse {
             file: file.to_string(),

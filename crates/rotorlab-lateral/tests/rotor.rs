@@ -268,6 +268,9 @@ fn bad_input_gives_clear_errors() {
         e.contains("unknown material 'unobtainium'") && e.contains("steel"),
         "{e}"
     );
+    // a JSON array is not a model (QA: it was parsed as TOML, "unclosed table")
+    let e = parse("[1, 2, 3]", "m.json").unwrap_err().to_string();
+    assert!(e.contains("JSON but not an object"), "{e}");
     // a disk beyond any machine (a unit slip; fuzzing: 1e30 kg took minutes and gave 0 Hz)
     let e = err(&format!(
         "{GOOD_SHAFT}[[disks]]\nz = \"0.5 m\"\nmass = \"1e30 kg\"\n"
