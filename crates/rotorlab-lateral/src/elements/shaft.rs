@@ -354,26 +354,18 @@ impl ShaftElement {
 
     /// Mass of the element (all layers), kg.
     pub fn mass(&self) -> f64 {
-        self.layers
-            .iter()
-            .map(|ly| {
-                let mut m = 0.0;
-                for (x, w) in GAUSS6 {
-                    let (a, _) = section(
-                        ly.od.0 + (ly.od.1 - ly.od.0) * x,
-                        ly.id.0 + (ly.id.1 - ly.id.0) * x,
-                    );
-                    m += w * a * ly.material.density * self.length;
-                }
-                m
-            })
-            .sum()
+        self.mass_integral(|_| 1.0)
     }
 
     /// First moment of the element's mass about its left node, kg·m: ∫ ρ A(s) s ds over the
     /// length (Gauss, exact for the linear taper of the diameters, whose area is quadratic).
     /// Its centroid is `mass_moment() / mass()` from the left node (mid-length when uniform).
     pub fn mass_moment(&self) -> f64 {
+        self.mass_integral(|s| s)
+    }
+
+    /// ∫ ρ A(s) g(s) ds over the element (all layers), s from the left node, m (6-point Gauss).
+    fn mass_integral(&self, g: impl Fn(f64) -> f64) -> f64 {
         self.layers
             .iter()
             .map(|ly| {
@@ -383,7 +375,7 @@ impl ShaftElement {
                         ly.od.0 + (ly.od.1 - ly.od.0) * x,
                         ly.id.0 + (ly.id.1 - ly.id.0) * x,
                     );
-                    m += w * a * ly.material.density * self.length * (x * self.length);
+                    m += w * a * ly.material.density * self.length * g(x * self.length);
                 }
                 m
             })
