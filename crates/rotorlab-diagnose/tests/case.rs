@@ -23,6 +23,13 @@ fn parse(text: &str) -> Result<Case, String> {
     Case::parse(text, Path::new("/nonexistent/case.toml"), None).map_err(|e| e.to_string())
 }
 
+/// Writes a case file of one horizontal point `p` on a group 2 machine on rigid supports
+/// (`machine` adds lines to `[machine]`), and returns its path.
+fn one_point_case(path: &Path, machine: &str, sensor: &str, signal: &str, rpm: f64) -> PathBuf {
+    std::fs::write(path, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n{machine}[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"{sensor}\"\nsignal = \"{signal}\"\nspeed = \"{rpm} rpm\"\n")).unwrap();
+    path.to_path_buf()
+}
+
 const POINT: &str = r#"
 [[points]]
 name = "p"
@@ -275,9 +282,11 @@ fn sensor_against_the_record_unit() {
         5,
     );
     let case = |name: &str, sensor: &str, sig: &str| {
-        let p = d.join(name);
-        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"{sensor}\"\nsignal = \"{sig}\"\nspeed = \"1500 rpm\"\n")).unwrap();
-        Case::read(&p, None).unwrap()
+        Case::read(
+            &one_point_case(&d.join(name), "", sensor, sig, 1500.0),
+            None,
+        )
+        .unwrap()
     };
     for (sensor, sig) in [
         ("proximity", format!("{v}:v")),
@@ -316,8 +325,14 @@ fn impossible_motor_data_is_named() {
         5,
     );
     let case = |name: &str, poles: u32| {
-        let p = d.join(name);
-        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\nline_frequency = \"50 Hz\"\npoles = {poles}\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"velocity\"\nsignal = \"{v}:v\"\nspeed = \"1520 rpm\"\n")).unwrap();
+        let machine = format!("line_frequency = \"50 Hz\"\npoles = {poles}\n");
+        let p = one_point_case(
+            &d.join(name),
+            &machine,
+            "velocity",
+            &format!("{v}:v"),
+            1520.0,
+        );
         Case::read(&p, None)
     };
     let e = case("p3.toml", 3).unwrap_err().to_string();
@@ -355,8 +370,7 @@ fn records_of_a_few_revolutions_are_refused() {
             false,
             5,
         );
-        let p = d.join("c.toml");
-        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"velocity\"\nsignal = \"{v}:v\"\nspeed = \"1500 rpm\"\n")).unwrap();
+        let p = one_point_case(&d.join("c.toml"), "", "velocity", &format!("{v}:v"), 1500.0);
         let r = diagnose_case(&Case::read(&p, None).unwrap());
         if ok {
             assert!(r.is_ok(), "{:?}", r.err());
@@ -391,8 +405,8 @@ fn speed_drift_within_a_record_is_warned_about() {
         }
         let f = d.join(name);
         std::fs::write(&f, text).unwrap();
-        let p = d.join("c.toml");
-        std::fs::write(&p, format!("[machine]\ngroup = 2\nsupport = \"rigid\"\n[[points]]\nname = \"p\"\ndirection = \"horizontal\"\nsensor = \"velocity\"\nsignal = \"{}:v\"\nspeed = \"1500 rpm\"\n", f.display())).unwrap();
+        let sig = format!("{}:v", f.display());
+        let p = one_point_case(&d.join("c.toml"), "", "velocity", &sig, 1500.0);
         let r = diagnose_case(&Case::read(&p, None).unwrap()).unwrap();
         let w = r.warnings.iter().find(|w| w.code == "speed_varies");
         if rpm1 > 1500.0 {

@@ -372,7 +372,8 @@ impl QProblem<'_> {
     }
 
     /// Follow `prev` (at `qa`) to `qb`, halving the step while the continuity is below
-    /// [`MAC_CONTINUOUS`]; the points reached are appended to `chain` (the last one at `qb`).
+    /// [`MAC_CONTINUOUS`]; the points reached are appended to `chain` (the last one at `qb`),
+    /// and the root reached at `qb` is returned.
     #[allow(clippy::too_many_arguments)]
     fn step(
         &self,
@@ -383,7 +384,7 @@ impl QProblem<'_> {
         depth: usize,
         requested: bool,
         chain: &mut Vec<Link>,
-    ) -> Result<(), LateralError> {
+    ) -> Result<Root, LateralError> {
         let cands = self.roots(driver, qb)?;
         let (best, score) = follow(prev, &cands).ok_or_else(|| {
             LateralError::invalid(
@@ -394,15 +395,14 @@ impl QProblem<'_> {
         if score >= MAC_CONTINUOUS || depth >= MAX_SUBDIVISION {
             chain.push(Link {
                 q: qb,
-                root: best,
+                root: best.clone(),
                 continuous: score >= MAC_JUMP,
                 requested,
             });
-            return Ok(());
+            return Ok(best);
         }
         let qm = 0.5 * (qa + qb);
-        self.step(driver, prev, qa, qm, depth + 1, false, chain)?;
-        let mid = chain.last().expect("just pushed").root.clone();
+        let mid = self.step(driver, prev, qa, qm, depth + 1, false, chain)?;
         self.step(driver, &mid, qm, qb, depth + 1, requested, chain)
     }
 }
@@ -538,13 +538,13 @@ pub fn cross_coupling_sweep(
     };
     let mut chain = vec![Link {
         q: q_values[0],
-        root: start,
+        root: start.clone(),
         continuous: true,
         requested: true,
     }];
+    let mut prev = start;
     for w in q_values.windows(2) {
-        let prev = chain.last().expect("non-empty").root.clone();
-        prob.step(&mut driver, &prev, w[0], w[1], 0, true, &mut chain)?;
+        prev = prob.step(&mut driver, &prev, w[0], w[1], 0, true, &mut chain)?;
     }
     let mut jumps: Vec<[f64; 2]> = Vec::new();
     for i in 1..chain.len() {
