@@ -661,6 +661,70 @@ fn comparable(a: (&RecordFeatures, &Path), b: (&RecordFeatures, &Path)) -> bool 
     }
 }
 
+/// Features of one record analysed at `speed_hz` (the given speed, or the measured 1X when it
+/// differs), with the component frequencies at that speed; `speed_source` labels it.
+fn analyse_record(
+    case: &Case,
+    p: &Point,
+    r: &Record,
+    l: &Loaded,
+    speed_hz: f64,
+    speed_source: &str,
+) -> Result<(RecordFeatures, Vec<Component>)> {
+    let m = &case.machine;
+    let comps = components(case, &p.name, speed_hz);
+    let mut warnings = Vec::new();
+    if let (Some(lf), Some(poles)) = (m.line_frequency_hz, m.poles)
+        && let Err(e) = frequencies::motor_frequencies(lf, poles, speed_hz, m.rotor_bars)
+    {
+        // QA: a speed above synchronous read "give machine.line_frequency and poles"
+        warnings.push(Warning::new(
+            "motor_frequencies_not_computed",
+            format!("{} {}: no motor frequencies: {e}", p.name, r.label),
+        ));
+    }
+    let bearings: Vec<BearingLines> = case
+        .bearings
+        .iter()
+        .filter(|b| applies(&b.points, &p.name))
+        .filter_map(|b| {
+            b.geometry.map(|g| BearingLines {
+                name: b.name.clone(),
+                multiples: g.multiples(),
+                ratio: b.shaft_speed_ratio,
+            })
+        })
+        .collect();
+    let band_hz = iso20816::applicability(l.speed_rpm)
+        .map(|a| a.band_hz)
+        .unwrap_or((10.0, 1000.0));
+    let setup = RecordSetup {
+        label: format!("{} {}", p.name, r.label),
+        speed_hz,
+        speed_source: speed_source.to_string(),
+        transducer: if p.sensor == Sensor::Proximity {
+            Transducer::Shaft
+        } else {
+            Transducer::Casing
+        },
+        sensor_kind: sensor_kind(p.sensor),
+        components: &comps,
+        bearings: &bearings,
+        keyphasor: l.keyphasor.as_ref(),
+        band_hz,
+        load: r.load.clone(),
+        baseline: r.baseline,
+    };
+    let mut f = match (&l.signal, &l.spectrum) {
+        (Some(s), _) => features::from_signal(s, &setup)?,
+        (None, Some(sp)) => features::from_spectrum(sp.clone(), r.phase_1x_deg, &setup)?,
+        (None, None) => unreachable!("a record has a signal or a spectrum"),
+    };
+    warnings.append(&mut f.warnings);
+    f.warnings = warnings;
+    Ok((f, comps))
+}
+
 /// Diagnose a case.
 pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
     let m = &case.machine;
@@ -697,54 +761,25 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
                     ),
                 ));
             }
-            let speed_hz = l.speed_rpm / 60.0;
-            let comps = components(case, &p.name, speed_hz);
-            if let (Some(lf), Some(poles)) = (m.line_frequency_hz, m.poles)
-                && let Err(e) = frequencies::motor_frequencies(lf, poles, speed_hz, m.rotor_bars)
+            let given_hz = l.speed_rpm / 60.0;
+            let (mut f, mut comps) = analyse_record(case, p, r, &l, given_hz, &l.speed_source)?;
+            // the measured 1X more than SPEED_MISMATCH from the given speed: the component
+            // and bearing defect frequencies move with the shaft, so the record is analysed
+            // again at the measured 1X (QA: they were looked for at the given speed, 1-3 % off)
+            if let Some(one_x) = f
+                .measured_1x_hz
+                .filter(|h| ((h - given_hz) / given_hz).abs() > features::SPEED_MISMATCH)
             {
-                // QA: a speed above synchronous read "give machine.line_frequency and poles"
-                warnings.push(Warning::new(
-                    "motor_frequencies_not_computed",
-                    format!("{} {}: no motor frequencies: {e}", p.name, r.label),
-                ));
+                let (mut again, c) = analyse_record(case, p, r, &l, one_x, "measured_1x")?;
+                let mut w: Vec<Warning> = f
+                    .warnings
+                    .drain(..)
+                    .filter(|w| w.code == "speed_mismatch")
+                    .collect();
+                w.append(&mut again.warnings);
+                again.warnings = w;
+                (f, comps) = (again, c);
             }
-            let bearings: Vec<BearingLines> = case
-                .bearings
-                .iter()
-                .filter(|b| applies(&b.points, &p.name))
-                .filter_map(|b| {
-                    b.geometry.map(|g| BearingLines {
-                        name: b.name.clone(),
-                        multiples: g.multiples(),
-                        ratio: b.shaft_speed_ratio,
-                    })
-                })
-                .collect();
-            let band_hz = iso20816::applicability(l.speed_rpm)
-                .map(|a| a.band_hz)
-                .unwrap_or((10.0, 1000.0));
-            let setup = RecordSetup {
-                label: format!("{} {}", p.name, r.label),
-                speed_hz,
-                speed_source: l.speed_source.clone(),
-                transducer: if p.sensor == Sensor::Proximity {
-                    Transducer::Shaft
-                } else {
-                    Transducer::Casing
-                },
-                sensor_kind: sensor_kind(p.sensor),
-                components: &comps,
-                bearings: &bearings,
-                keyphasor: l.keyphasor.as_ref(),
-                band_hz,
-                load: r.load.clone(),
-                baseline: r.baseline,
-            };
-            let mut f = match (&l.signal, l.spectrum) {
-                (Some(s), _) => features::from_signal(s, &setup)?,
-                (None, Some(sp)) => features::from_spectrum(sp, r.phase_1x_deg, &setup)?,
-                (None, None) => unreachable!("a record has a signal or a spectrum"),
-            };
             f.label = r.label.clone();
             warnings.append(&mut f.warnings.clone());
             if k == current {

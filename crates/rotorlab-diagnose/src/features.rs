@@ -39,7 +39,8 @@ pub const PRESENT: f64 = 4.0;
 /// gives the warning `speed_not_confirmed`.
 pub const SPEED_SEARCH: f64 = 0.03;
 
-/// A measured 1X more than 1 % from the given speed gives the warning `speed_mismatch`.
+/// A measured 1X more than 1 % from the given speed gives the warning `speed_mismatch`, and the
+/// diagnosis analyses the record again at the measured 1X (`speed_source` = `measured_1x`).
 pub const SPEED_MISMATCH: f64 = 0.01;
 
 /// The orders examined: 1/3X, 1/2X, 1X, 1.5X, 2X, 2.5X, 3X, 3.5X, 4X … 10X.
@@ -290,7 +291,9 @@ pub struct RecordFeatures {
     pub label: String,
     /// running speed used, rpm
     pub speed_rpm: f64,
-    /// `given`, `file` (the RPM stored with the record) or `nominal` (machine.speed)
+    /// `given`, `file` (the RPM stored with the record), `nominal` (machine.speed), or
+    /// `measured_1x` (the 1X line lay more than [`SPEED_MISMATCH`] from the speed from one of
+    /// those, which the warning `speed_mismatch` names; the record is analysed at the 1X)
     pub speed_source: String,
     /// the 1X line found near the running speed, Hz (`None`: none stands out)
     pub measured_1x_hz: Option<f64>,
@@ -881,7 +884,7 @@ fn spectral_features(
         Some(m) if ((m - fr) / fr).abs() > SPEED_MISMATCH => warnings.push(Warning::new(
             "speed_mismatch",
             format!(
-                "{}: the 1X line is at {m:.3} Hz ({:.1} rpm), {:+.2} % from the given {fr:.3} Hz ({:.1} rpm); the nX lines are taken at multiples of the measured 1X, the component frequencies (bearings, gears, electrical) at the given speed: check the speed (give {:.1} rpm if the 1X line is the shaft's)",
+                "{}: the 1X line is at {m:.3} Hz ({:.1} rpm), {:+.2} % from the given {fr:.3} Hz ({:.1} rpm); the record is analysed at the measured 1X (nX lines, component and bearing defect frequencies): check the speed (give {:.1} rpm if the 1X line is the shaft's)",
                 setup.label,
                 m * 60.0,
                 (m / fr - 1.0) * 100.0,

@@ -642,6 +642,10 @@ speed = "1470 rpm"
 }
 
 fn bearing_case(d: &std::path::Path, f: &str) -> Diagnosis {
+    bearing_case_at(d, f, "1797 rpm")
+}
+
+fn bearing_case_at(d: &std::path::Path, f: &str, speed: &str) -> Diagnosis {
     run(
         d,
         &format!(
@@ -659,7 +663,7 @@ name = "DE-V"
 direction = "vertical"
 sensor = "accelerometer"
 signal = "{f}:acc"
-speed = "1797 rpm"
+speed = "{speed}"
 "#
         ),
     )
@@ -704,6 +708,36 @@ fn bearing_outer_race_signature() {
     let d = dir("outer");
     let f = bearing_record(&d, 3.5848, 0.0, 1.0, 80);
     ranks_first(&bearing_case(&d, &f), "bearing_outer_race");
+}
+
+/// The outer-race record of a shaft at 1797 rpm diagnosed with a nameplate speed of 1750 rpm
+/// (−2.6 %): at the given speed BPFO would be looked for at 104.6 Hz, 2.7 % below the impacts'
+/// 107.4 Hz and outside the 1 % slip tolerance. The record is analysed again at the measured 1X
+/// (`speed_source` = `measured_1x`, the warning `speed_mismatch` kept), and the fault is found
+/// with BPFO within 1 % of 3.5848 × 29.95 Hz.
+#[test]
+fn bearing_found_at_the_measured_speed() {
+    let d = dir("outer_mismatch");
+    let f = bearing_record(&d, 3.5848, 0.0, 1.0, 80);
+    let r = bearing_case_at(&d, &f, "1750 rpm");
+    ranks_first(&r, "bearing_outer_race");
+    let rec = &r.points[0].records[0];
+    assert_eq!(rec.speed_source, "measured_1x");
+    assert!(
+        (rec.speed_rpm / 1797.0 - 1.0).abs() < 2e-3,
+        "{}",
+        rec.speed_rpm
+    );
+    assert!(r.warnings.iter().any(|w| w.code == "speed_mismatch"));
+    assert!(!r.warnings.iter().any(|w| w.code == "speed_not_confirmed"));
+    let env = rec.envelope.as_ref().unwrap();
+    let bpfo = env.lines.iter().find(|l| l.name == "BPFO").unwrap();
+    assert!(bpfo.fundamental.present());
+    assert!(
+        (bpfo.fundamental.frequency_hz / (3.5848 * 1797.0 / 60.0) - 1.0).abs() < 0.01,
+        "{}",
+        bpfo.fundamental.frequency_hz
+    );
 }
 
 /// Inner-race defect: impacts at BPFI = 5.4152X, amplitude-modulated at 1X (depth 0.8) as the
