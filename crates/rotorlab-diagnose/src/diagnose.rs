@@ -735,9 +735,13 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
     let mut models: Vec<Option<AngleModel>> = Vec::new();
     let mut severity = Vec::new();
     let mut reports = Vec::new();
-    for (i, p) in case.points.iter().enumerate() {
+    let mut dead: Option<DiagnoseError> = None;
+    'points: for (i, p) in case.points.iter().enumerate() {
         let mut recs = Vec::new();
         let mut ps = Vec::new();
+        // the records kept (a dead channel in a record other than the current one leaves
+        // that record out)
+        let mut kept: Vec<usize> = Vec::new();
         let current = p.records.iter().rposition(|r| !r.baseline).ok_or_else(|| {
             DiagnoseError::invalid(
                 format!("points[{i}] ({})", p.name),
@@ -762,7 +766,29 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
                 ));
             }
             let given_hz = l.speed_rpm / 60.0;
-            let (mut f, mut comps) = analyse_record(case, p, r, &l, given_hz, &l.speed_source)?;
+            let (mut f, mut comps) = match analyse_record(case, p, r, &l, given_hz, &l.speed_source)
+            {
+                Ok(x) => x,
+                // a failed transducer at one point of several: that point (or record) is
+                // not assessed, the others are (QA: one dead channel stopped the case)
+                Err(e @ DiagnoseError::DeadChannel { .. }) if case.points.len() > 1 => {
+                    let (code, what) = if k == current {
+                        (
+                            "point_not_assessed",
+                            "the point is left out of the severity assessment and the diagnosis",
+                        )
+                    } else {
+                        ("record_not_assessed", "the record is left out")
+                    };
+                    warnings.push(Warning::about(code, p.name.clone(), format!("{e}; {what}")));
+                    dead.get_or_insert(e);
+                    if k == current {
+                        continue 'points;
+                    }
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
             // the measured 1X more than SPEED_MISMATCH from the given speed: the component
             // and bearing defect frequencies move with the shaft, so the record is analysed
             // again at the measured 1X (QA: they were looked for at the given speed, 1-3 % off)
@@ -789,7 +815,14 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
             }
             ps.push(l.path);
             recs.push(f);
+            kept.push(k);
         }
+        // indices among the kept records
+        let current = kept
+            .iter()
+            .position(|k| *k == current)
+            .expect("current kept");
+        let baseline = baseline.and_then(|b| kept.iter().position(|k| *k == b));
         let mut a = assess(case, p, &recs[current])?;
         if recs[current]
             .warnings
@@ -816,6 +849,12 @@ pub fn diagnose_case(case: &Case) -> Result<Diagnosis> {
         });
         paths.push(ps);
         reports.push(last_comp);
+    }
+    if points.is_empty()
+        && let Some(e) = dead
+    {
+        // every point dead: nothing to diagnose
+        return Err(e);
     }
     let relations = relations(case, &points, &paths, &signals, &models, &mut warnings);
     let machine = MachineInfo {
@@ -1009,7 +1048,8 @@ fn relations(
         if probes.len() >= 2 {
             let (a, b) = (probes[0], probes[1]);
             let angle = |i: usize| -> Option<f64> {
-                let p = &case.points[i];
+                // by name: a point not assessed is not in `points`
+                let p = case.points.iter().find(|q| q.name == points[i].name)?;
                 p.orientation_deg.or(match p.direction {
                     Direction::Horizontal => Some(0.0),
                     Direction::Vertical => Some(90.0),

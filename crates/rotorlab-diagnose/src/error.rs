@@ -14,6 +14,16 @@ pub enum DiagnoseError {
         /// what is wrong and what was expected
         message: String,
     },
+    /// A channel carries no vibration (all zero, constant, or scaled to nothing): a failed
+    /// transducer, cable or channel scaling. A multi-point case leaves that point (or record)
+    /// out with the warning `point_not_assessed` / `record_not_assessed`.
+    #[error("{label}: dead_channel: {message}")]
+    DeadChannel {
+        /// the point and record
+        label: String,
+        /// what was measured and what to check
+        message: String,
+    },
     /// A file could not be read.
     #[error("{}: {source}", path.display())]
     Io {

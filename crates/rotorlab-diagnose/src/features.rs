@@ -711,13 +711,13 @@ fn check_samples(
         sd <= 1e-12 * mean.abs() || sd < 1e-200
     };
     if dead || hi == lo {
-        return Err(DiagnoseError::invalid(
-            "signal",
-            format!(
-                "{label}: dead_channel: the channel carries no vibration (standard deviation {sd:.3e} {} about a mean of {mean:.4e} {}): check the transducer, its cable and the channel's scaling",
+        return Err(DiagnoseError::DeadChannel {
+            label: label.to_string(),
+            message: format!(
+                "the channel carries no vibration (standard deviation {sd:.3e} {} about a mean of {mean:.4e} {}): check the transducer, its cable and the channel's scaling",
                 sig.meta.unit.symbol, sig.meta.unit.symbol
             ),
-        ));
+        });
     }
     let tol = 1e-9 * (hi - lo);
     let at_lo = x.iter().filter(|v| **v <= lo + tol).count() as f64 / n;
@@ -1499,7 +1499,7 @@ mod tests {
     /// QA A4–A6: a sine clipped at 70 % of its peak spends 1 − (2/π) asin(0.7) = 50.64 % of the
     /// time at ±0.7 A (closed form): `clipped_signal` states it (±0.5 %), and an unclipped sine
     /// plus noise has no such warning. All-zero, constant, 1e-300-scaled channels are refused as
-    /// `dead_channel` (field `signal`); values × 1e300 as overflowing (they read "healthy").
+    /// `dead_channel` (`DiagnoseError::DeadChannel`); values × 1e300 as overflowing (field `signal`) (they read "healthy").
     #[test]
     fn clipped_dead_and_overflowing_channels() {
         let fs = 2560.0;
@@ -1539,9 +1539,12 @@ mod tests {
             (pure.iter().map(|v| v * 1e300).collect(), "overflow"),
         ] {
             match from_signal(&mk(x), &setup(25.0)) {
-                Err(DiagnoseError::Invalid { field, message }) => {
+                Err(DiagnoseError::Invalid { field, message }) if what == "overflow" => {
                     assert_eq!(field, "signal");
                     assert!(message.contains(what), "{message}");
+                }
+                Err(e @ DiagnoseError::DeadChannel { .. }) if what == "dead_channel" => {
+                    assert!(e.to_string().contains("dead_channel"), "{e}");
                 }
                 other => panic!("{what}: {:?}", other.map(|f| f.speed_rpm)),
             }

@@ -88,6 +88,13 @@ pub fn text(d: &Diagnosis) -> String {
             }
         );
     }
+    for w in d.warnings.iter().filter(|w| w.code == "point_not_assessed") {
+        let _ = writeln!(
+            s,
+            "{:<10} not assessed: dead channel (see Notes)",
+            w.subject.as_deref().unwrap_or("")
+        );
+    }
     let mut eds: Vec<(&str, &str)> = d
         .severity
         .iter()

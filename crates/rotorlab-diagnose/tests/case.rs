@@ -425,3 +425,96 @@ fn speed_drift_within_a_record_is_warned_about() {
         }
     }
 }
+
+/// A dead channel at one point of several (QA: it stopped the whole case with an error): the
+/// point is left out with the warning `point_not_assessed` naming it, and the other point is
+/// assessed and diagnosed as if alone (the same severity zone and 1X as its one-point case). A
+/// dead baseline record leaves only that record out (`record_not_assessed`). A case whose every
+/// point is dead is still an error (`dead_channel`).
+#[test]
+fn a_dead_channel_leaves_its_point_out() {
+    let d = dir("dead_point");
+    let f = record(
+        &d,
+        "r.csv",
+        2560.0,
+        8.0,
+        1500.0,
+        &[
+            ch("h", "mm/s", vec![ord(1.0, 4.0, 0.0)], 0.05),
+            ch("v", "mm/s", vec![], 0.0),
+        ],
+        false,
+        7,
+    );
+    let head = "[machine]\ngroup = 2\nsupport = \"rigid\"\n";
+    let point = |name: &str, dir: &str, c: &str, baseline: Option<&str>| {
+        let base = baseline
+            .map(|b| format!("[[points.records]]\nlabel = \"before\"\nsignal = \"{f}:{b}\"\nspeed = \"1500 rpm\"\nbaseline = true\n"))
+            .unwrap_or_default();
+        format!(
+            "[[points]]\nname = \"{name}\"\nlocation = \"DE\"\ndirection = \"{dir}\"\nsensor = \"velocity\"\n{base}[[points.records]]\nlabel = \"now\"\nsignal = \"{f}:{c}\"\nspeed = \"1500 rpm\"\n"
+        )
+    };
+    let run = |name: &str, text: String| {
+        let p = d.join(name);
+        std::fs::write(&p, text).unwrap();
+        diagnose_case(&Case::read(&p, None).unwrap())
+    };
+    let alone = run(
+        "alone.toml",
+        format!("{head}{}", point("DE-H", "horizontal", "h", None)),
+    )
+    .unwrap();
+    let r = run(
+        "two.toml",
+        format!(
+            "{head}{}{}",
+            point("DE-H", "horizontal", "h", Some("v")),
+            point("DE-V", "vertical", "v", None)
+        ),
+    )
+    .unwrap();
+    let w = r
+        .warnings
+        .iter()
+        .find(|w| w.code == "point_not_assessed")
+        .expect("point_not_assessed");
+    assert_eq!(w.subject.as_deref(), Some("DE-V"));
+    assert!(w.message.contains("dead_channel"), "{}", w.message);
+    let w = r
+        .warnings
+        .iter()
+        .find(|w| w.code == "record_not_assessed")
+        .expect("record_not_assessed");
+    assert_eq!(w.subject.as_deref(), Some("DE-H"));
+    assert!(
+        rotorlab_diagnose::report::text(&r).contains("DE-V       not assessed: dead channel"),
+        "{}",
+        rotorlab_diagnose::report::text(&r)
+    );
+    assert_eq!(r.points.len(), 1);
+    assert_eq!(r.points[0].name, "DE-H");
+    assert_eq!(r.points[0].records.len(), 1);
+    assert_eq!(r.points[0].baseline, None);
+    assert_eq!(r.severity.len(), alone.severity.len());
+    assert_eq!(r.severity[0].zone, alone.severity[0].zone);
+    let one_x = |d: &rotorlab_diagnose::diagnose::Diagnosis| d.points[0].records[0].one_x();
+    assert_eq!(one_x(&r), one_x(&alone));
+    assert!((one_x(&r) - 4.0).abs() < 0.05, "{}", one_x(&r));
+    assert_eq!(
+        r.faults.first().map(|f| &f.fault),
+        alone.faults.first().map(|f| &f.fault)
+    );
+    let e = run(
+        "dead.toml",
+        format!(
+            "{head}{}{}",
+            point("DE-H", "horizontal", "v", None),
+            point("DE-V", "vertical", "v", None)
+        ),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("dead_channel"), "{e}");
+}
