@@ -22,7 +22,8 @@ use crate::severity::Levels;
 use num_complex::Complex64;
 use rotorlab_core::Warning;
 use rotorlab_signal::envelope::{
-    BandSelection, EnvelopeOptions, envelope_spectrum, fast_kurtogram, impulsive_band_min_width,
+    BandSelection, EnvelopeOptions, KurtogramBand, envelope_spectrum, fast_kurtogram,
+    impulsive_bands,
 };
 use rotorlab_signal::order::{AngleModel, OrderTrackOptions, order_track};
 use rotorlab_signal::spectrum::{Spectrum, SpectrumOptions, amplitude_spectrum};
@@ -250,6 +251,10 @@ pub struct EnvelopeFeatures {
     /// kurtosis of the chosen band (impulsiveness; 0 for Gaussian noise in the kurtogram's
     /// excess convention)
     pub band_kurtosis: f64,
+    /// how the band was chosen: `kurtogram` (the most impulsive wide-enough cell),
+    /// `defect_lines` (another impulsive cell, or the whole band, where the defect lines stand
+    /// out more), `whole_band` (no impulsive cell)
+    pub band_selection: String,
     /// lines at the defect frequencies of each bearing
     pub lines: Vec<DefectLine>,
     /// the strongest envelope line from 0.3X to 12X: (Hz, multiple of the running speed,
@@ -1123,9 +1128,79 @@ pub fn min_band_width(bearings: &[BearingLines], speed_hz: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Envelope features: fast-kurtogram band, magnitude envelope, and the defect lines of every
-/// bearing (rotorlab_signal::envelope).
+/// At most this many impulsive kurtogram bands (the most impulsive one and the next ones at
+/// other frequencies) are demodulated in the search for bearing defect lines.
+pub const ENVELOPE_BANDS: usize = 4;
+
+/// Envelope features: the demodulation band, the magnitude envelope, and the defect lines of
+/// every bearing (rotorlab_signal::envelope). The band: the fast kurtogram's most impulsive
+/// cell among those wide enough for the defect lines and their sidebands
+/// ([`min_band_width`]). The most impulsive band may hold something else (an intermittent
+/// burst, a valve, an electrical transient), so the next impulsive cells at other frequencies
+/// (up to [`ENVELOPE_BANDS`], none overlapping a chosen one by more than half the narrower
+/// one's width) and the whole band are demodulated too, and the band whose defect lines stand
+/// out most ([`defect_score`]) is kept; when none shows a defect line present, the most
+/// impulsive cell is kept (`band_selection` says which).
 fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatures> {
+    let fr = setup.speed_hz;
+    let min_bw = min_band_width(setup.bearings, fr);
+    let k = fast_kurtogram(&sig.samples, sig.fs_hz, None)?;
+    let full = k.bands[0][0];
+    let impulsive = impulsive_bands(&k, &sig.samples, sig.fs_hz, min_bw);
+    let mut candidates: Vec<KurtogramBand> = Vec::new();
+    for b in &impulsive {
+        let overlaps = |c: &KurtogramBand| {
+            let w = (b.high_hz.min(c.high_hz) - b.low_hz.max(c.low_hz)).max(0.0);
+            w > 0.5 * b.bandwidth_hz.min(c.bandwidth_hz)
+        };
+        if candidates.len() < ENVELOPE_BANDS && !candidates.iter().any(overlaps) {
+            candidates.push(*b);
+        }
+    }
+    // no impulsive cell: the whole band (its kurtosis is reported; the bearing rules weigh it)
+    let first = candidates.first().copied().unwrap_or(full);
+    if !candidates.contains(&full) {
+        candidates.push(full);
+    }
+    let mut best = envelope_in_band(sig, setup, first)?;
+    best.band_selection = if impulsive.is_empty() {
+        "whole_band".into()
+    } else {
+        "kurtogram".into()
+    };
+    let mut best_score = defect_score(&best);
+    for c in candidates.into_iter().filter(|c| *c != first) {
+        let e = envelope_in_band(sig, setup, c)?;
+        let sc = defect_score(&e);
+        if sc > best_score {
+            best_score = sc;
+            best = EnvelopeFeatures {
+                band_selection: "defect_lines".into(),
+                ..e
+            };
+        }
+    }
+    Ok(best)
+}
+
+/// How clearly an envelope spectrum shows a defect: for its best defect line, the number of
+/// lines present among the fundamental and harmonics 2–4 (0 when the fundamental is not
+/// present), then the fundamental's prominence.
+pub fn defect_score(e: &EnvelopeFeatures) -> (usize, f64) {
+    e.lines
+        .iter()
+        .filter(|l| l.fundamental.present())
+        .map(|l| (1 + l.harmonics_present(), l.fundamental.prominence))
+        .max_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)))
+        .unwrap_or((0, 0.0))
+}
+
+/// The envelope spectrum of one demodulation band and the defect lines in it.
+fn envelope_in_band(
+    sig: &Signal,
+    setup: &RecordSetup,
+    cell: KurtogramBand,
+) -> Result<EnvelopeFeatures> {
     let fr = setup.speed_hz;
     let nfft = {
         let want = (120.0 * sig.fs_hz / fr) as usize;
@@ -1134,15 +1209,6 @@ fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatur
             n /= 2;
         }
         n
-    };
-    // the demodulation band: the fast kurtogram's most impulsive cell among those wide enough
-    // for the defect lines and their sidebands (min_band_width)
-    let min_bw = min_band_width(setup.bearings, fr);
-    let k = fast_kurtogram(&sig.samples, sig.fs_hz, None)?;
-    // no impulsive cell: the whole band (its kurtosis is reported; the bearing rules weigh it)
-    let cell = match impulsive_band_min_width(&k, &sig.samples, sig.fs_hz, min_bw) {
-        Ok(b) => b,
-        Err((full, _)) => full,
     };
     let o = EnvelopeOptions {
         band: BandSelection::Band {
@@ -1236,6 +1302,7 @@ fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatur
     Ok(EnvelopeFeatures {
         band_hz,
         band_kurtosis,
+        band_selection: String::new(),
         lines,
         strongest,
         spectrum: s,

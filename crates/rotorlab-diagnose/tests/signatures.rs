@@ -740,6 +740,48 @@ fn bearing_found_at_the_measured_speed() {
     );
 }
 
+/// The outer-race record with four 40 ms Hann-windowed bursts of an 8.1 kHz tone (0.6 g, an
+/// intermittent valve or electrical transient; the QA's case): the burst band is by far the
+/// most impulsive (kurtosis 69 in the 625 Hz cell at 7.5–8.1 kHz; `signal kurtogram`) and its
+/// envelope holds no defect line. The other impulsive cells and the whole band are demodulated
+/// too and the one whose defect lines stand out most is kept (here the whole band, which holds
+/// the 3.5 kHz resonance; `band_selection` = `defect_lines`); the fault is found (before:
+/// "unbalance 0.59").
+#[test]
+fn bearing_found_beside_an_impulsive_burst() {
+    let d = dir("outer_burst");
+    let fs = 20_000.0;
+    let secs = 8.0;
+    let fr = 1797.0 / 60.0;
+    let n = (fs * secs) as usize;
+    let mut x = impacts(fs, n, 3.5848 * fr, 3500.0, 0.8, 0.0, fr, 80);
+    for t0 in [0.6, 2.9, 5.1, 7.3] {
+        let (i0, len) = ((t0 * fs) as usize, (0.04 * fs) as usize);
+        for k in 0..len {
+            let w = 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / len as f64).cos();
+            let t = (i0 + k) as f64 / fs;
+            x[i0 + k] += 0.6 * w * (2.0 * std::f64::consts::PI * 8100.0 * t).sin();
+        }
+    }
+    let mut c = ch(
+        "acc",
+        "g",
+        vec![ord(1.0, 0.02, 0.0), ord(2.0, 0.01, 0.0)],
+        0.05,
+    );
+    c.extra = Some(x);
+    let f = record(&d, "b.csv", fs, secs, 1797.0, &[c], false, 81);
+    let r = bearing_case(&d, &f);
+    ranks_first(&r, "bearing_outer_race");
+    let env = r.points[0].records[0].envelope.as_ref().unwrap();
+    assert_eq!(env.band_selection, "defect_lines");
+    assert!(
+        env.band_hz.0 <= 3500.0 && env.band_hz.1 >= 3500.0,
+        "{:?}",
+        env.band_hz
+    );
+}
+
 /// Inner-race defect: impacts at BPFI = 5.4152X, amplitude-modulated at 1X (depth 0.8) as the
 /// defect turns through the load zone.
 #[test]

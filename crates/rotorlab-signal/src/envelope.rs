@@ -578,6 +578,53 @@ pub fn impulsive_band_min_width(
     fs_hz: f64,
     min_bandwidth_hz: f64,
 ) -> std::result::Result<KurtogramBand, (KurtogramBand, Warning)> {
+    if let Some(b) = impulsive_bands(k, x, fs_hz, min_bandwidth_hz).first() {
+        return Ok(*b);
+    }
+    let n = x.len();
+    let n_cells: usize = k.bands.iter().map(|r| r.len()).sum();
+    let full = k.bands[0][0];
+    let kb = k
+        .bands
+        .iter()
+        .flatten()
+        .filter(|b| b.bandwidth_hz >= min_bandwidth_hz * (1.0 - 1e-9))
+        .copied()
+        .max_by(|a, b| a.kurtosis.total_cmp(&b.kurtosis))
+        .unwrap_or(full);
+    let wide = if min_bandwidth_hz > 0.0 {
+        format!(" at least {min_bandwidth_hz:.0} Hz wide")
+    } else {
+        String::new()
+    };
+    Err((
+        full,
+        Warning::new(
+            "kurtogram_not_impulsive",
+            format!(
+                "no kurtogram band{wide} is impulsive: the largest kurtosis, {:.3} in {:.0}–{:.0} Hz, is within what Gaussian noise gives there (threshold {:.3}) or the band is empty; the whole band 0–{:.0} Hz is demodulated instead (give --band for a resonance band)",
+                kb.kurtosis,
+                kb.low_hz,
+                kb.high_hz,
+                kurtosis_threshold(&kb, n, fs_hz, n_cells),
+                full.high_hz
+            ),
+        ),
+    ))
+}
+
+/// Every impulsive cell of a kurtogram at least `min_bandwidth_hz` wide — holding at least
+/// [`MIN_BAND_ENERGY`] of the record's energy, with a kurtosis above its Gaussian-noise
+/// threshold [`kurtosis_threshold`] — in decreasing kurtosis (ties: the lower frequency, then
+/// the coarser level). The first is [`impulsive_band_min_width`]'s band; the others let a
+/// caller look for fault lines in a second resonance band when the most impulsive one holds
+/// something else (an intermittent burst).
+pub fn impulsive_bands(
+    k: &Kurtogram,
+    x: &[f64],
+    fs_hz: f64,
+    min_bandwidth_hz: f64,
+) -> Vec<KurtogramBand> {
     let n = x.len();
     let mean = x.iter().sum::<f64>() / n.max(1) as f64;
     let c: Vec<f64> = x.iter().map(|v| v - mean).collect();
@@ -600,62 +647,24 @@ pub fn impulsive_band_min_width(
         }
     };
     let n_cells: usize = k.bands.iter().map(|r| r.len()).sum();
-    let mut best: Option<KurtogramBand> = None;
-    for row in &k.bands {
-        for b in row {
-            if b.bandwidth_hz < min_bandwidth_hz * (1.0 - 1e-9)
-                || energy(b) < MIN_BAND_ENERGY
-                || b.kurtosis <= kurtosis_threshold(b, n, fs_hz, n_cells)
-            {
-                continue;
-            }
-            let better = match &best {
-                None => true,
-                Some(bb) => {
-                    b.kurtosis > bb.kurtosis
-                        || (b.kurtosis == bb.kurtosis
-                            && (b.low_hz < bb.low_hz
-                                || (b.low_hz == bb.low_hz && b.level < bb.level)))
-                }
-            };
-            if better {
-                best = Some(*b);
-            }
-        }
-    }
-    match best {
-        Some(b) => Ok(b),
-        None => {
-            let full = k.bands[0][0];
-            let kb = k
-                .bands
-                .iter()
-                .flatten()
-                .filter(|b| b.bandwidth_hz >= min_bandwidth_hz * (1.0 - 1e-9))
-                .copied()
-                .max_by(|a, b| a.kurtosis.total_cmp(&b.kurtosis))
-                .unwrap_or(full);
-            let wide = if min_bandwidth_hz > 0.0 {
-                format!(" at least {min_bandwidth_hz:.0} Hz wide")
-            } else {
-                String::new()
-            };
-            Err((
-                full,
-                Warning::new(
-                    "kurtogram_not_impulsive",
-                    format!(
-                        "no kurtogram band{wide} is impulsive: the largest kurtosis, {:.3} in {:.0}–{:.0} Hz, is within what Gaussian noise gives there (threshold {:.3}) or the band is empty; the whole band 0–{:.0} Hz is demodulated instead (give --band for a resonance band)",
-                        kb.kurtosis,
-                        kb.low_hz,
-                        kb.high_hz,
-                        kurtosis_threshold(&kb, n, fs_hz, n_cells),
-                        full.high_hz
-                    ),
-                ),
-            ))
-        }
-    }
+    let mut out: Vec<KurtogramBand> = k
+        .bands
+        .iter()
+        .flatten()
+        .filter(|b| {
+            b.bandwidth_hz >= min_bandwidth_hz * (1.0 - 1e-9)
+                && energy(b) >= MIN_BAND_ENERGY
+                && b.kurtosis > kurtosis_threshold(b, n, fs_hz, n_cells)
+        })
+        .copied()
+        .collect();
+    out.sort_by(|a, b| {
+        b.kurtosis
+            .total_cmp(&a.kurtosis)
+            .then(a.low_hz.total_cmp(&b.low_hz))
+            .then(a.level.total_cmp(&b.level))
+    });
+    out
 }
 
 /// Coefficients of MATLAB's `fir1(order, wn)` low-pass (Hamming window, unit DC gain); `wn` is
