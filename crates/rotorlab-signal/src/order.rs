@@ -288,9 +288,74 @@ pub struct Tacho {
 impl Tacho {
     /// Detect the pulses of a keyphasor channel. With `pulses_per_rev` p > 1, every p-th pulse
     /// is a revolution mark (starting with the first).
+    ///
+    /// With one pulse per revolution, the pulse train is checked against its local period (a
+    /// robust line through the 32 intervals around each one, [`repair_pulses`]): an interval shorter than 0.6× it is an extra pulse
+    /// (a double trigger, a glitch), and the pulse whose removal leaves the interval nearer the
+    /// period is removed; an interval of k = 2, 3, … periods (within ±0.25 period) is k − 1
+    /// missed pulses, inserted at equal spacing. Both give the warning `keyphasor_repaired`
+    /// with the count and the first times; an interval that is neither (1.5× or 0.6–0.75×, say)
+    /// is left and warned `keyphasor_irregular`, with every such revolution counted. With
+    /// p > 1 (a wheel whose teeth may be uneven) the pulses are kept and only the revolution
+    /// marks are checked for irregular intervals. (QA: a
+    /// missed pulse made a 750 rpm "revolution" with a 2X of 42 µm in a Bode table.)
     pub fn from_signal(kp: &Signal, o: &KeyphasorOptions) -> Result<Tacho> {
         let p = o.pulses_per_rev.max(1);
-        let pulses = pulse_times(&kp.samples, kp.fs_hz, kp.t0_s, &kp.meta.name, o)?;
+        let raw = pulse_times(&kp.samples, kp.fs_hz, kp.t0_s, &kp.meta.name, o)?;
+        let mut warnings = Vec::new();
+        // a multi-pulse wheel may have uneven teeth: its pulses are kept, and only its
+        // revolution marks are checked
+        let (pulses, repair) = if p == 1 {
+            repair_pulses(&raw)
+        } else {
+            let marks: Vec<f64> = raw.iter().step_by(p).copied().collect();
+            let irregular_s = repair_pulses(&marks).1.irregular_s;
+            (
+                raw,
+                PulseRepair {
+                    irregular_s,
+                    ..PulseRepair::default()
+                },
+            )
+        };
+        let list = |v: &[f64]| {
+            let mut s = v
+                .iter()
+                .take(5)
+                .map(|t| format!("{t:.4} s"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            if v.len() > 5 {
+                s.push_str(", …");
+            }
+            s
+        };
+        if !repair.inserted_s.is_empty() || !repair.removed_s.is_empty() {
+            warnings.push(Warning::new(
+                "keyphasor_repaired",
+                format!(
+                    "keyphasor '{}': {} missed pulse(s) inserted{}{} and {} extra pulse(s) removed{}{} against the local pulse period; check --threshold and the probe's target",
+                    kp.meta.name,
+                    repair.inserted_s.len(),
+                    if repair.inserted_s.is_empty() { "" } else { " at " },
+                    list(&repair.inserted_s),
+                    repair.removed_s.len(),
+                    if repair.removed_s.is_empty() { "" } else { " at " },
+                    list(&repair.removed_s),
+                ),
+            ));
+        }
+        if !repair.irregular_s.is_empty() {
+            warnings.push(Warning::new(
+                "keyphasor_irregular",
+                format!(
+                    "keyphasor '{}': {} pulse interval(s) are neither one pulse period nor a whole number of them (starting at {}); the speed and the phases of those revolutions are doubtful (missed or extra pulse? check --threshold)",
+                    kp.meta.name,
+                    repair.irregular_s.len(),
+                    list(&repair.irregular_s),
+                ),
+            ));
+        }
         let revs: Vec<f64> = pulses.iter().step_by(p).copied().collect();
         if revs.len() < 2 {
             return Err(SignalError::NoPulses {
@@ -300,21 +365,6 @@ impl Tacho {
                     pulses.len()
                 ),
             });
-        }
-        let mut warnings = Vec::new();
-        // a revolution more than 1.8× or less than 0.55× its neighbour suggests a missed or an
-        // extra pulse
-        let d: Vec<f64> = revs.windows(2).map(|w| w[1] - w[0]).collect();
-        if let Some(i) = (1..d.len()).find(|&i| d[i] > 1.8 * d[i - 1] || d[i] < 0.55 * d[i - 1]) {
-            warnings.push(Warning::new(
-                "keyphasor_irregular",
-                format!(
-                    "keyphasor '{}': revolution {i} lasts {:.6} s after one of {:.6} s (missed or extra pulse? check --threshold)",
-                    kp.meta.name,
-                    d[i],
-                    d[i - 1]
-                ),
-            ));
         }
         Ok(Tacho {
             rev_times_s: revs,
@@ -339,6 +389,117 @@ impl Tacho {
     pub fn angle_model(&self) -> Result<AngleModel> {
         AngleModel::from_revolutions(&self.rev_times_s)
     }
+}
+
+/// What [`repair_pulses`] changed.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct PulseRepair {
+    /// times of the inserted (missed) pulses, s
+    pub inserted_s: Vec<f64>,
+    /// times of the removed (extra) pulses, s
+    pub removed_s: Vec<f64>,
+    /// start times of the intervals left irregular, s
+    pub irregular_s: Vec<f64>,
+}
+
+/// Half-width of the window of intervals that gives a pulse interval its expected length.
+const PERIOD_WINDOW: usize = 16;
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
+}
+
+/// The expected length of interval `i` from its neighbours `d[j]`, |j − i| ≤ 16, `i` left out:
+/// a Theil–Sen line through them (the median of the pairwise slopes, then the median
+/// intercept) evaluated at `i`. Robust to a minority of missed or extra pulses in the window
+/// and unbiased on a run-up or coast-down, at the record's ends too (a plain median of a
+/// one-sided window lags a speed ramp).
+fn local_period(d: &[f64], i: usize) -> f64 {
+    let lo = i.saturating_sub(PERIOD_WINDOW);
+    let hi = (i + PERIOD_WINDOW + 1).min(d.len());
+    let js: Vec<usize> = (lo..hi).filter(|j| *j != i).collect();
+    if js.is_empty() {
+        return d[i];
+    }
+    let mut slopes = Vec::with_capacity(js.len() * js.len() / 2);
+    for (k, &a) in js.iter().enumerate() {
+        for &b in &js[k + 1..] {
+            slopes.push((d[b] - d[a]) / (b as f64 - a as f64));
+        }
+    }
+    let slope = if slopes.is_empty() {
+        0.0
+    } else {
+        median(&mut slopes)
+    };
+    let mut icept: Vec<f64> = js
+        .iter()
+        .map(|&j| d[j] - slope * (j as f64 - i as f64))
+        .collect();
+    median(&mut icept)
+}
+
+/// Missed and extra pulses of a pulse train, against the local period (a robust line through
+/// the 32 neighbouring intervals, `local_period`): extra pulses first (an interval below 0.6 period: the pulse whose
+/// removal leaves the merged interval nearer the period goes), then missed ones (an interval of
+/// k ≥ 2 periods within ±0.25: k − 1 pulses at equal spacing). Intervals that are neither are
+/// reported as irregular. Fewer than 4 pulses are returned as they are.
+pub fn repair_pulses(pulses: &[f64]) -> (Vec<f64>, PulseRepair) {
+    let mut r = PulseRepair::default();
+    let mut t = pulses.to_vec();
+    if t.len() < 4 {
+        return (t, r);
+    }
+    // extra pulses: remove one at a time (each removal changes the neighbours' intervals),
+    // resuming the scan just before it
+    let mut from = 0;
+    loop {
+        let d: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+        let Some(i) = (from..d.len()).find(|&i| d[i] < 0.6 * local_period(&d, i)) else {
+            break;
+        };
+        from = i.saturating_sub(1);
+        if t.len() <= 3 {
+            break;
+        }
+        let per = local_period(&d, i);
+        // remove pulse i + 1 (merged interval d[i] + d[i+1]) or pulse i (d[i-1] + d[i])
+        let after = (i + 1 < d.len()).then(|| (d[i] + d[i + 1] - per).abs());
+        let before = (i > 0).then(|| (d[i - 1] + d[i] - per).abs());
+        let k = match (before, after) {
+            (Some(b), Some(a)) if b < a => i,
+            (Some(_), None) => i,
+            _ => i + 1,
+        };
+        r.removed_s.push(t.remove(k));
+    }
+    // missed pulses
+    let d: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    let mut out = Vec::with_capacity(t.len());
+    for i in 0..d.len() {
+        out.push(t[i]);
+        let per = local_period(&d, i);
+        let ratio = d[i] / per;
+        let k = ratio.round();
+        if k >= 2.0 && (ratio - k).abs() <= 0.25 {
+            for j in 1..k as usize {
+                let tj = t[i] + d[i] * j as f64 / k;
+                out.push(tj);
+                r.inserted_s.push(tj);
+            }
+        } else if !(0.75..=1.25).contains(&ratio) {
+            r.irregular_s.push(t[i]);
+        }
+    }
+    out.push(t[t.len() - 1]);
+    r.removed_s.sort_by(f64::total_cmp);
+    (out, r)
 }
 
 /// Options of [`tacholess`].

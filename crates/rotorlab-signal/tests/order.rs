@@ -398,3 +398,81 @@ fn resample_angle_refuses_absurd_sizes() {
         other => panic!("{:?}", other.map(|a| a.samples.len())),
     }
 }
+
+/// Keyphasor repair (QA: one missed pulse made a 750 rpm "revolution" with 1X 19 µm and 2X
+/// 42 µm, and a glitch a 2492 rpm one). A steady 1500 rpm record (1X 50 µm at 60° lag, no 2X)
+/// whose keyphasor misses the pulses of revolutions 39 and 80–81 and has two extra pulses (3 ms
+/// after mark 30, mid-revolution after mark 70): the repaired marks equal the true ones to
+/// 1e-9 s (constant speed: the missed marks lie at equal spacing), with the warning
+/// `keyphasor_repaired` counting 3 inserted and 2 removed pulses; every order-tracked
+/// revolution then reads 1500 rpm (1e-6), 1X 50 µm (1e-4) at 60° (0.01°) and 2X below 1e-3 µm.
+/// On the 600 → 6000 rpm run-up (4.5 % speed change per revolution at the start) nothing is
+/// repaired or warned.
+#[test]
+fn keyphasor_missed_and_extra_pulses_are_repaired() {
+    let fs = FS;
+    let n = 60_000;
+    let fr = 25.0;
+    let truth: Vec<f64> = (1..)
+        .map(|k| k as f64 / fr + 1e-4)
+        .take_while(|t| *t < n as f64 / fs - 2e-3)
+        .collect();
+    let mut m: Vec<f64> = truth
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| ![39, 80, 81].contains(k))
+        .map(|(_, t)| *t)
+        .collect();
+    m.push(truth[30] + 3e-3);
+    m.push(truth[70] + 0.5 / fr);
+    m.sort_by(f64::total_cmp);
+    let tach = Tacho::from_signal(&keyphasor(n, &m), &KeyphasorOptions::default()).unwrap();
+    assert_eq!(tach.rev_times_s.len(), truth.len());
+    for (a, b) in tach.rev_times_s.iter().zip(&truth) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+    let w = tach
+        .warnings
+        .iter()
+        .find(|w| w.code == "keyphasor_repaired")
+        .expect("keyphasor_repaired");
+    assert!(
+        w.message.contains("3 missed pulse(s) inserted")
+            && w.message.contains("2 extra pulse(s) removed"),
+        "{}",
+        w.message
+    );
+    assert!(
+        !tach
+            .warnings
+            .iter()
+            .any(|w| w.code == "keyphasor_irregular")
+    );
+    let x: Vec<f64> = (0..n)
+        .map(|i| {
+            let t = i as f64 / fs;
+            50.0 * (2.0 * PI * fr * (t - 1e-4) - 60f64.to_radians()).cos()
+        })
+        .collect();
+    let sig = Signal::new("probe", x, fs, EngUnit::parse("um").unwrap()).unwrap();
+    let tr = order_track(
+        &sig,
+        &tach.angle_model().unwrap(),
+        &OrderTrackOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(tr.points.len(), truth.len() - 1);
+    for p in &tr.points {
+        assert!((p.speed_rpm / 1500.0 - 1.0).abs() < 1e-6, "{p:?}");
+        assert!((p.vectors[0].amplitude / 50.0 - 1.0).abs() < 1e-4, "{p:?}");
+        assert!((p.vectors[0].phase_lag_deg - 60.0).abs() < 0.01, "{p:?}");
+        assert!(p.vectors[1].amplitude < 1e-3, "{p:?}");
+    }
+    let up = Tacho::from_signal(
+        &keyphasor(200_000, &marks(200_000)),
+        &KeyphasorOptions::default(),
+    )
+    .unwrap();
+    assert!(up.warnings.is_empty(), "{:?}", up.warnings);
+    assert_eq!(up.rev_times_s.len(), marks(200_000).len());
+}
