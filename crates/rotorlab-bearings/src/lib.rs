@@ -93,13 +93,7 @@ pub fn clean_rpm(rpm: f64) -> f64 {
     round_significant(rpm, 12)
 }
 
-/// `x` rounded to `digits` significant digits (non-finite and zero values unchanged).
-pub fn round_significant(x: f64, digits: usize) -> f64 {
-    if !x.is_finite() || x == 0.0 {
-        return x;
-    }
-    format!("{:.*e}", digits.max(1) - 1, x).parse().unwrap_or(x)
-}
+pub use rotorlab_core::units::round_significant;
 
 /// A number for a message: 6 significant digits, trailing zeros dropped, plain between 1e-3
 /// and 1e6, else in exponent form (-1e-5, 0.00794004, 2.08e11).

@@ -1058,3 +1058,31 @@ mod tests {
         assert!(parse("1 ns/m", Quantity::Damping).is_err());
     }
 }
+
+/// `x` rounded to `digits` significant digits, through its decimal representation (so 1000
+/// rpm held in rad/s prints 1000, and a value at a zone boundary up to round-off meets it);
+/// non-finite values and zero are returned unchanged.
+pub fn round_significant(x: f64, digits: usize) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    format!("{:.*e}", digits.max(1) - 1, x).parse().unwrap_or(x)
+}
+
+#[cfg(test)]
+mod round_tests {
+    use super::round_significant;
+
+    /// Decimal rounding: 999.9999999999999 → 1000 at 12 digits, 4.499999999999994 → 4.5 at 9,
+    /// 10239.9999999744 → 10240 at 9; 1.23456789e-300 keeps its exponent; NaN and 0 pass.
+    #[test]
+    fn rounds_to_significant_digits() {
+        assert_eq!(round_significant(999.9999999999999, 12), 1000.0);
+        assert_eq!(round_significant(4.499999999999994, 9), 4.5);
+        assert_eq!(round_significant(10239.9999999744, 9), 10240.0);
+        assert_eq!(round_significant(1.23456789e-300, 3), 1.23e-300);
+        assert_eq!(round_significant(-0.000123456, 2), -0.00012);
+        assert!(round_significant(f64::NAN, 3).is_nan());
+        assert_eq!(round_significant(0.0, 3), 0.0);
+    }
+}

@@ -155,16 +155,9 @@ pub fn zone_index(value: f64, boundaries: &[f64]) -> usize {
 
 /// Significant digits at which values meet zone boundaries (far below any measurement's
 /// precision, far above floating-point round-off).
-pub const ZONE_DIGITS: i32 = 9;
+pub const ZONE_DIGITS: usize = 9;
 
-/// `x` rounded to `digits` significant digits.
-pub fn round_significant(x: f64, digits: i32) -> f64 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    let scale = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
-    (x * scale).round() / scale
-}
+pub use rotorlab_core::units::round_significant;
 
 #[cfg(test)]
 mod zone_tests {

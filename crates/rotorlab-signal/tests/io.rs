@@ -305,3 +305,66 @@ fn content_must_match_extension() {
     let e = read(&g, None, &fs(1e3)).unwrap_err().to_string();
     assert!(e.contains("not a readable MATLAB v5 file"), "{e}");
 }
+
+/// The unit of a CSV time column (QA: `time (ms)` was read as seconds, a 2560 Hz record as
+/// 2.56 Hz and every frequency 1000× low): ms, us and min scale the column, giving 2560 Hz
+/// (1e-9) and the same t0; an unknown unit is an error naming it; a column in seconds whose
+/// rate is below 20 Hz warns `low_sample_rate` (the likely ms-as-s mistake); and a rate from
+/// written times prints as 10240, not 10239.9999999744 (9 significant digits).
+#[test]
+fn csv_time_column_unit() {
+    let dir = scratch("csv_time_unit");
+    let write = |name: &str, head: &str, scale: f64, rate: f64| {
+        let p = dir.join(name);
+        let mut text = format!("{head},acc (g)\n");
+        for i in 0..2048 {
+            let t = (0.5 + i as f64 / rate) / scale;
+            text += &format!("{t:.14},{}\n", (i as f64 * 0.3).sin());
+        }
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    for (head, scale) in [
+        ("time (ms)", 1e-3),
+        ("t [us]", 1e-6),
+        ("time (min)", 60.0),
+        ("time (s)", 1.0),
+    ] {
+        let s = read(
+            &write("a.csv", head, scale, 2560.0),
+            Some("acc"),
+            &ReadOptions::default(),
+        )
+        .unwrap();
+        assert!((s.fs_hz / 2560.0 - 1.0).abs() < 1e-9, "{head}: {}", s.fs_hz);
+        assert!((s.t0_s - 0.5).abs() < 1e-9, "{head}: {}", s.t0_s);
+        assert!(
+            !s.warnings.iter().any(|w| w.code == "low_sample_rate"),
+            "{head}"
+        );
+    }
+    let e = read(
+        &write("b.csv", "time (furlong)", 1.0, 2560.0),
+        Some("acc"),
+        &ReadOptions::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("'furlong' is not a time unit"), "{e}");
+    // milliseconds written under "(s)": 2.56 Hz, warned
+    let s = read(
+        &write("c.csv", "time (s)", 1e-3, 2560.0),
+        Some("acc"),
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    assert!((s.fs_hz - 2.56).abs() < 1e-9);
+    assert!(s.warnings.iter().any(|w| w.code == "low_sample_rate"));
+    let s = read(
+        &write("d.csv", "time (s)", 1.0, 10240.0),
+        Some("acc"),
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(s.fs_hz, 10240.0);
+}

@@ -1,5 +1,6 @@
 //! CSV (or semicolon/tab separated) text: one column per channel, an optional header row and an
-//! optional time column (s). Lines starting with `#` are comments. A header may carry the unit
+//! optional time column (s, or the unit its header states: `time (ms)`, `t [us]`). Lines
+//! starting with `#` are comments. A header may carry the unit
 //! in parentheses or brackets: `DE accel (g)`, `probe_x [um]`.
 //!
 //! The file is streamed twice: once to count the rows (and check the time column), once to
@@ -12,11 +13,17 @@ use crate::units::EngUnit;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
 
+/// A sample rate from a time column below this gives the warning `low_sample_rate`: a
+/// vibration record sampled this slowly is more likely a time column in ms read as seconds.
+pub const LOW_RATE_HZ: f64 = 20.0;
+
 struct Layout {
     delimiter: u8,
     headers: Vec<String>,
     has_header: bool,
     time_col: Option<usize>,
+    /// seconds per unit of the time column (from its header's unit; 1 without one)
+    time_scale: f64,
 }
 
 fn open(path: &Path) -> Result<std::fs::File> {
@@ -63,11 +70,38 @@ fn layout(path: &Path, opts: &ReadOptions) -> Result<Layout> {
         }),
         None => None,
     };
+    let time_scale = match time_col.map(|c| name_unit(&headers[c])) {
+        Some((_, Some(u))) => time_unit(&u).ok_or_else(|| {
+            SignalError::format(
+                path,
+                format!(
+                    "time column '{}': '{u}' is not a time unit (s, ms, us, ns, min, h)",
+                    headers[time_col.unwrap_or(0)]
+                ),
+            )
+        })?,
+        _ => 1.0,
+    };
     Ok(Layout {
         delimiter,
         headers,
         has_header,
         time_col,
+        time_scale,
+    })
+}
+
+/// Seconds per unit of a time column's unit (QA: `time (ms)` was read as seconds, every
+/// frequency 1000× low).
+fn time_unit(u: &str) -> Option<f64> {
+    Some(match u.trim() {
+        "s" | "sec" | "secs" | "second" | "seconds" => 1.0,
+        "ms" | "msec" => 1e-3,
+        "us" | "µs" | "μs" | "usec" => 1e-6,
+        "ns" => 1e-9,
+        "min" => 60.0,
+        "h" | "hr" => 3600.0,
+        _ => return None,
     })
 }
 
@@ -130,7 +164,7 @@ fn scan(path: &Path, l: &Layout) -> Result<Scan> {
     let tname = l.time_col.map(|c| l.headers[c].clone()).unwrap_or_default();
     while r.read_record(&mut rec).map_err(|e| csv_err(path, e))? {
         if let Some(c) = l.time_col {
-            let t = parse_num(path, rec.get(c).unwrap_or(""), rows + 1, &tname)?;
+            let t = parse_num(path, rec.get(c).unwrap_or(""), rows + 1, &tname)? * l.time_scale;
             if !t.is_finite() {
                 return Err(SignalError::format(
                     path,
@@ -178,7 +212,9 @@ fn scan(path: &Path, l: &Layout) -> Result<Scan> {
                 ),
             ));
         }
-        fs = Some(1.0 / mean);
+        // 9 significant digits: far below the precision of written times, and a rate of
+        // 10240 Hz does not print as 10239.9999999744 Hz (QA)
+        fs = Some(rotorlab_core::units::round_significant(1.0 / mean, 9));
     }
     Ok(Scan {
         rows,
@@ -238,6 +274,20 @@ pub fn read(path: &Path, channel: Option<&str>, opts: &ReadOptions) -> Result<Si
         &mut warnings,
         "give the sample rate (e.g. --fs 12kHz) or a time column",
     )?;
+    if let Some(f) = s.fs_hz
+        && opts.fs_hz.is_none()
+        && f < LOW_RATE_HZ
+    {
+        warnings.push(rotorlab_core::Warning::new(
+            "low_sample_rate",
+            format!(
+                "{}: the time column '{}' gives a sample rate of {} Hz, low for a vibration record: is the column in seconds? (a header such as 'time (ms)' states its unit; or give --fs)",
+                path.display(),
+                l.time_col.map(|c| l.headers[c].as_str()).unwrap_or(""),
+                rotorlab_core::units::round_significant(f, 6)
+            ),
+        ));
+    }
     let mut samples = Vec::with_capacity(s.rows);
     let mut r = reader(path, &l)?;
     let mut rec = ::csv::StringRecord::new();
