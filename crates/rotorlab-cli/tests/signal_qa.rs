@@ -145,3 +145,41 @@ fn centerline_table_has_attitude_angle() {
     let row = out.lines().last().unwrap();
     assert_eq!(row.split_whitespace().last().unwrap(), want, "{row}");
 }
+
+/// Round four: `signal integrate --to g` of a 25 µm 0-pk displacement at 50.37 Hz (10 s at
+/// 2560 Hz, not periodic in the record) read 2.2757 g 0-pk for the exact 25e-6 ω²/g = 0.25534 g
+/// (the mirror extension's slope kink rings at the ends after differentiation). The levels now
+/// leave out 64 samples at each end and match the closed form within 0.1 % (0-pk, pk-pk) and
+/// RMS within 0.1 %; once differentiated (mm/s) likewise; the whole-record levels stay beside.
+#[test]
+fn differentiation_levels_exclude_the_edge_ringing() {
+    let (f0, a) = (50.37, 25.0);
+    let p = csv("disp.csv", "d (um)", 2560.0, 25600, |t| {
+        a * (2.0 * PI * f0 * t + 0.3).cos()
+    });
+    let w = 2.0 * PI * f0;
+    for (to, peak) in [("g", a * 1e-6 * w * w / 9.80665), ("mm/s", a * 1e-3 * w)] {
+        let v = json(&["signal", "integrate", &p, "--to", to, "--json"]);
+        let o = &v["overall"];
+        assert!((f(&o["zero_peak"]) / peak - 1.0).abs() < 1e-3, "{to}: {v}");
+        assert!(
+            (f(&o["peak_peak"]) / (2.0 * peak) - 1.0).abs() < 1e-3,
+            "{to}: {v}"
+        );
+        assert!(
+            (f(&o["rms"]) / (peak / 2f64.sqrt()) - 1.0).abs() < 1e-3,
+            "{to}: {v}"
+        );
+        assert!(
+            (f(&v["overall_interval_s"][0]) - 64.0 / 2560.0).abs() < 1e-9,
+            "{v}"
+        );
+        assert!(
+            f(&v["overall_whole_record"]["zero_peak"]) > 1.02 * peak,
+            "{to}: {v}"
+        );
+    }
+    let (code, out, _) = run(&["signal", "integrate", &p, "--to", "g"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("ringing of the differentiation"), "{out}");
+}

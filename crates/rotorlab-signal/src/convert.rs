@@ -163,6 +163,21 @@ pub fn settled_range(n: usize, fs_hz: f64, highpass_hz: f64) -> Option<(usize, u
     (n >= 3 * k && k > 0).then_some((k, n - k))
 }
 
+/// Samples left out at each end of a differentiated record in its overall levels. The mirror
+/// extension of the frequency method keeps the record continuous but not its slope, and the
+/// kink rings over a few tens of samples after differentiation (measured on a 25 µm tone at
+/// 50.37 Hz, fs 2560 Hz, twice differentiated: 865 % of the peak at the last sample, 0.09 % at
+/// 20 samples, 7·10⁻⁵ at 50; once: 29 %, 0.05 %, 2·10⁻⁵). QA: the 0-pk acceleration read 2.28 g
+/// for a true 0.255 g.
+pub const DIFFERENTIATION_EDGE: usize = 64;
+
+/// The samples [start, end) of a differentiated record of `n` samples clear of the edge
+/// ringing ([`DIFFERENTIATION_EDGE`] at each end); `None` below 4 × that length.
+pub fn differentiated_range(n: usize) -> Option<(usize, usize)> {
+    let k = DIFFERENTIATION_EDGE;
+    (n >= 4 * k).then_some((k, n - k))
+}
+
 /// Convert a motion channel to `to` (another motion unit): scaling to SI, integrating or
 /// differentiating as needed by `method`, scaling to `to`. A high-pass corner is needed for
 /// integration.

@@ -157,6 +157,9 @@ struct ProcessOut<'a> {
     /// time is left out at both ends), and the levels over the whole record
     #[serde(skip_serializing_if = "Option::is_none")]
     overall_interval_s: Option<[f64; 2]>,
+    /// the output is a derivative of the input (its ends ring)
+    #[serde(skip)]
+    differentiated: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     overall_whole_record: Option<Overall>,
     warnings: Vec<rotorlab_core::Warning>,
@@ -232,8 +235,15 @@ fn report(a_json: bool, command: &str, out: ProcessOut, ctx: &Context) -> Result
     }
     if let (Some([a, b]), Some(w)) = (out.overall_interval_s, &out.overall_whole_record) {
         println!(
-            "output levels over t = {a:.3} .. {b:.3} s: the high-pass settling time is left out at both ends (whole record, with the edge transients: {:.6} RMS, {:.6} 0-pk; {})",
-            w.rms, w.zero_peak, out.units
+            "output levels over t = {a:.3} .. {b:.3} s: {} left out at both ends (whole record, with the edge transients: {:.6} RMS, {:.6} 0-pk; {})",
+            if out.differentiated {
+                "the ringing of the differentiation is"
+            } else {
+                "the high-pass settling time is"
+            },
+            w.rms,
+            w.zero_peak,
+            out.units
         );
     }
     if let Some(p) = &out.output {
@@ -275,6 +285,7 @@ pub fn filter(a: FilterArgs, ctx: &Context) -> Result<(), Failure> {
         overall: overall(&out_sig.samples),
         output: a.out.as_ref().map(|p| p.display().to_string()),
         overall_interval_s: None,
+        differentiated: false,
         overall_whole_record: None,
         warnings: Vec::new(),
     };
@@ -321,14 +332,29 @@ pub fn integrate(a: IntegrateArgs, ctx: &Context) -> Result<(), Failure> {
     if let Some(p) = &a.out {
         write_csv(p, &y)?;
     }
-    let integrates = sig
-        .meta
-        .unit
-        .kind
-        .integrations_to(to.kind)
-        .is_some_and(|m| m > 0);
+    let m = sig.meta.unit.kind.integrations_to(to.kind).unwrap_or(0);
     let mut warnings = Vec::new();
-    let (out_overall, interval, whole) = if integrates {
+    let (out_overall, interval, whole) = if m < 0 {
+        // differentiation: the ends ring (convert::DIFFERENTIATION_EDGE)
+        match convert::differentiated_range(y.len()) {
+            Some((i0, i1)) => (
+                overall(&y.samples[i0..i1]),
+                Some([y.time(i0), y.time(i1 - 1)]),
+                Some(overall(&y.samples)),
+            ),
+            None => {
+                warnings.push(rotorlab_core::Warning::new(
+                    "differentiation_edges",
+                    format!(
+                        "the record ({} samples) is shorter than 4 × {} samples: the output levels include the ringing at its ends",
+                        y.len(),
+                        convert::DIFFERENTIATION_EDGE
+                    ),
+                ));
+                (overall(&y.samples), None, None)
+            }
+        }
+    } else if m > 0 {
         match convert::settled_range(y.len(), y.fs_hz, hp) {
             Some((i0, i1)) => (
                 overall(&y.samples[i0..i1]),
@@ -366,6 +392,7 @@ pub fn integrate(a: IntegrateArgs, ctx: &Context) -> Result<(), Failure> {
         overall: out_overall,
         output: a.out.as_ref().map(|p| p.display().to_string()),
         overall_interval_s: interval,
+        differentiated: m < 0,
         overall_whole_record: whole,
         warnings,
     };
