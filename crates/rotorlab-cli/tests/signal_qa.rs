@@ -183,3 +183,98 @@ fn differentiation_levels_exclude_the_edge_ringing() {
     assert_eq!(code, 0);
     assert!(out.contains("ringing of the differentiation"), "{out}");
 }
+
+/// A MAT v5 file (little endian, uncompressed) of double column vectors.
+fn write_mat(name: &str, vars: &[(&str, &[f64])]) -> String {
+    let mut b = b"MATLAB 5.0 MAT-file, written by a rotorlab test".to_vec();
+    b.resize(116, b' ');
+    b.extend_from_slice(&[0; 8]);
+    b.extend_from_slice(&0x0100u16.to_le_bytes());
+    b.extend_from_slice(b"IM");
+    let tag = |v: &mut Vec<u8>, ty: u32, n: usize| {
+        v.extend_from_slice(&ty.to_le_bytes());
+        v.extend_from_slice(&(n as u32).to_le_bytes());
+    };
+    for (var, x) in vars {
+        let mut m = Vec::new();
+        tag(&mut m, 6, 8); // miUINT32 array flags: mxDOUBLE_CLASS
+        m.extend_from_slice(&6u32.to_le_bytes());
+        m.extend_from_slice(&0u32.to_le_bytes());
+        tag(&mut m, 5, 8); // miINT32 dimensions n × 1
+        m.extend_from_slice(&(x.len() as i32).to_le_bytes());
+        m.extend_from_slice(&1i32.to_le_bytes());
+        tag(&mut m, 1, var.len()); // miINT8 name, padded to 8
+        m.extend_from_slice(var.as_bytes());
+        m.resize(m.len().div_ceil(8) * 8, 0);
+        tag(&mut m, 9, 8 * x.len()); // miDOUBLE real part
+        for v in *x {
+            m.extend_from_slice(&v.to_le_bytes());
+        }
+        tag(&mut b, 14, m.len());
+        b.extend_from_slice(&m);
+    }
+    let p = tmp(name);
+    std::fs::write(&p, b).unwrap();
+    p.display().to_string()
+}
+
+/// Round four: a keyphasor vector half the probe's length in one MAT file (recorded at half
+/// the rate, read at the one --fs) read 3000 rpm and a 1X of 0.0002 µm for 1500 rpm and 50 µm,
+/// without a word. Now an error naming both lengths; equal lengths work (1500 rpm, 50 µm).
+#[test]
+fn keyphasor_of_another_length_in_one_file_is_refused() {
+    let fs = 5120.0;
+    let n = 20480;
+    let probe: Vec<f64> = (0..n)
+        .map(|i| 50.0 * (2.0 * PI * 25.0 * i as f64 / fs - 1.0).cos())
+        .collect();
+    let kp = |rate: f64, len: usize| -> Vec<f64> {
+        (0..len)
+            .map(|i| {
+                if (i as f64 / rate * 25.0).fract() < 0.05 {
+                    5.0
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    };
+    let bad = write_mat(
+        "kp_half.mat",
+        &[("probe", &probe), ("kp", &kp(fs / 2.0, n / 2))],
+    );
+    let (code, _, err) = run(&[
+        "signal",
+        "order-track",
+        &format!("{bad}:probe"),
+        "--keyphasor",
+        "kp",
+        "--fs",
+        "5120Hz",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("10240 samples") && err.contains("20480"),
+        "{err}"
+    );
+    let good = write_mat("kp_same.mat", &[("probe", &probe), ("kp", &kp(fs, n))]);
+    let v = json(&[
+        "signal",
+        "order-track",
+        &format!("{good}:probe"),
+        "--keyphasor",
+        "kp",
+        "--fs",
+        "5120Hz",
+        "--revs-per-block",
+        "10",
+        "--json",
+    ]);
+    // pulses quantised to the samples (204.8 per revolution): 10-revolution blocks, 0.1 %
+    let p = &v["points"][2];
+    assert!((f(&p["speed_rpm"]) / 1500.0 - 1.0).abs() < 1e-3, "{p}");
+    assert!(
+        (f(&p["vectors"][0]["amplitude"]) / 50.0 - 1.0).abs() < 1e-3,
+        "{p}"
+    );
+}

@@ -316,8 +316,12 @@ pub fn angle_model(
         .into()),
         (Some(k), None) => {
             let opts = read_options(input)?;
+            let mut same_file = true;
             let kp = match split_input(k) {
-                (p, c) if p.exists() => io::read(&p, c.as_deref(), &opts)?,
+                (p, c) if p.exists() => {
+                    same_file = p == path;
+                    io::read(&p, c.as_deref(), &opts)?
+                }
                 // FILE:CHANNEL whose file does not exist, unless the whole text names a
                 // channel of the record
                 (p, Some(c)) => io::read(path, Some(k), &opts).map_err(|_| {
@@ -343,7 +347,34 @@ pub fn angle_model(
                 edge,
                 pulses_per_rev: r.pulses_per_rev,
             };
-            let t = Tacho::from_signal(&kp, &o)?;
+            // QA: a keyphasor vector half the probe's length in one MAT file (recorded at half
+            // the rate, read at the one --fs) read 3000 rpm and a 1X of 0.0002 µm for 1500 rpm
+            // and 50 µm, without a word
+            if same_file && kp.len() != sig.len() {
+                return Err(anyhow!(
+                    "--keyphasor {k}: the keyphasor has {} samples and '{}' has {} in the same file {}, read at one sample rate ({} Hz): channels of different lengths cannot share it (was one recorded at another rate?); export both channels at one rate",
+                    kp.len(),
+                    sig.meta.name,
+                    sig.len(),
+                    path.display(),
+                    sig.fs_hz
+                )
+                .into());
+            }
+            let mut t = Tacho::from_signal(&kp, &o)?;
+            let (a, b) = (sig.t0_s, sig.time(sig.len().saturating_sub(1)));
+            let (ka, kb) = (kp.t0_s, kp.time(kp.len().saturating_sub(1)));
+            let overlap = (b.min(kb) - a.max(ka)).max(0.0);
+            if b > a && overlap < 0.9 * (b - a) {
+                t.warnings.push(rotorlab_core::Warning::new(
+                    "keyphasor_partial",
+                    format!(
+                        "the keyphasor covers t = {ka:.3} .. {kb:.3} s and '{}' t = {a:.3} .. {b:.3} s: only {:.0} % of the signal has a speed reference",
+                        sig.meta.name,
+                        100.0 * overlap / (b - a)
+                    ),
+                ));
+            }
             ctx.warn(&t.warnings);
             Ok((t.angle_model()?, t.warnings))
         }
