@@ -278,3 +278,32 @@ fn keyphasor_of_another_length_in_one_file_is_refused() {
         "{p}"
     );
 }
+
+/// Round four, small items: the PSD overlap of an odd segment is scipy's default
+/// `nperseg // 2` (1001 → 500; it was 501); a channel without a unit warns `unit_missing`
+/// (`--units` silences it); a record shorter than the default spectrum frame warns
+/// `single_frame`.
+#[test]
+fn psd_overlap_unit_missing_and_single_frame() {
+    let p = csv("nounit.csv", "x", 2560.0, 5000, |t| {
+        (2.0 * PI * 100.0 * t).sin()
+    });
+    let v = json(&["signal", "psd", &p, "--nperseg", "1001", "--json"]);
+    assert_eq!(v["noverlap"], 500, "{}", v["noverlap"]);
+    let codes = |v: &Value| -> Vec<String> {
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w["code"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let v = json(&["signal", "spectrum", &p, "--json"]);
+    let c = codes(&v);
+    assert!(c.contains(&"unit_missing".to_string()), "{c:?}");
+    assert!(c.contains(&"single_frame".to_string()), "{c:?}");
+    let v = json(&[
+        "signal", "spectrum", &p, "--units", "g", "--nfft", "1024", "--json",
+    ]);
+    assert!(codes(&v).is_empty(), "{:?}", codes(&v));
+}

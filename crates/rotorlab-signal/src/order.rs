@@ -1154,7 +1154,8 @@ pub struct Cascade {
 pub struct CascadeRow {
     /// frame centre, s
     pub time_s: f64,
-    /// mean speed over the frame, rpm (with a speed reference)
+    /// mean speed over the frame, rpm (with a speed reference; over the part of the frame the
+    /// reference covers when that is at least half of it, else `None`)
     pub speed_rpm: Option<f64>,
     /// line amplitudes
     pub amplitude: Vec<f64>,
@@ -1178,9 +1179,16 @@ pub fn cascade(sig: &Signal, o: &SpectrumOptions, model: Option<&AngleModel>) ->
             df = sp.resolution_hz;
         }
         let (ta, tb) = (sig.time(s), sig.time(s + n - 1));
+        // over the part of the frame the speed reference covers, if at least half (QA: the
+        // first frame, which starts before the first keyphasor mark, had no speed)
         let speed = model.and_then(|m| {
-            let (a, b) = (m.angle(ta)?, m.angle(tb)?);
-            Some((b - a) / (2.0 * PI) * 60.0 / (tb - ta))
+            let (s0, s1) = m.span();
+            let (ca, cb) = (ta.max(s0), tb.min(s1));
+            if !(cb - ca >= 0.5 * (tb - ta) && cb > ca) {
+                return None;
+            }
+            let (a, b) = (m.angle(ca)?, m.angle(cb)?);
+            Some((b - a) / (2.0 * PI) * 60.0 / (cb - ca))
         });
         rows.push(CascadeRow {
             time_s: 0.5 * (ta + tb),

@@ -301,7 +301,8 @@ fn tacholess_speed_from_dominant_order() {
 }
 
 /// Cascade of the run-up: each frame's largest line is the 1X at the frame's mean speed within
-/// one line, and the row speed is the mean speed over the frame (1e-9 relative).
+/// one line, and the row speed is the mean speed over the frame, or over the part of it the
+/// keyphasor covers when that is at least half (1e-9 relative).
 #[test]
 fn cascade_follows_speed() {
     let n = 200_000;
@@ -326,14 +327,20 @@ fn cascade_follows_speed() {
         );
         if let Some(s) = r.speed_rpm {
             with_speed += 1;
-            // mean speed over the frame = speed at its centre for constant acceleration
+            // mean speed over the frame (over the part after the first mark / before the
+            // last for the end frames) = speed at the centre for constant acceleration
             let dt = (o.nfft - 1) as f64 / FS;
-            let t_a = r.time_s - dt / 2.0;
-            let want = (theta(t_a + dt) - theta(t_a)) / (2.0 * PI) * 60.0 / dt;
+            let (m0, m1) = model.span();
+            let t_a = (r.time_s - dt / 2.0).max(m0);
+            let t_b = (r.time_s + dt / 2.0).min(m1);
+            let want = (theta(t_b) - theta(t_a)) / (2.0 * PI) * 60.0 / (t_b - t_a);
             assert!((s / want - 1.0).abs() < 1e-9);
         }
     }
     assert!(with_speed > 80);
+    // the first frame starts before the first mark (0.097 s) but is mostly covered (QA: it
+    // had no speed)
+    assert!(c.rows[0].speed_rpm.is_some());
     // a spectrogram without a speed reference has no speeds
     let s = cascade(&sig, &o, None).unwrap();
     assert!(s.rows.iter().all(|r| r.speed_rpm.is_none()));

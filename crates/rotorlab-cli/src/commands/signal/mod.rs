@@ -39,7 +39,7 @@ pub enum Op {
     Bode(order::BodeArgs),
     /// Cascade (spectra against speed) or spectrogram (against time)
     Cascade(order::CascadeArgs),
-    /// Butterworth / Chebyshev I filtering (zero phase by default), optional decimation
+    /// Butterworth / Chebyshev I filtering (zero phase by default)
     Filter(process::FilterArgs),
     /// Acceleration → velocity → displacement (or back), in the frequency or time domain
     Integrate(process::IntegrateArgs),
@@ -207,6 +207,17 @@ pub fn read_channel(
     // an unknown unit label in the file that --units replaced is no longer a concern
     if sig.meta.unit.kind != rotorlab_signal::units::Kind::Other {
         sig.warnings.retain(|w| w.code != "unknown_unit");
+    }
+    if sig.meta.unit.symbol.trim().is_empty() {
+        // QA: a header-less CSV or a MAT file printed "amplitude ( 0-pk)" without a word
+        sig.warnings.push(rotorlab_core::Warning::new(
+            "unit_missing",
+            format!(
+                "channel '{}' of {} has no unit: values are the file's numbers, and conversion, integration and severity need one (give --units, e.g. g, mm/s, um)",
+                sig.meta.name,
+                path.display()
+            ),
+        ));
     }
     ctx.warn(&sig.warnings);
     Ok(sig)

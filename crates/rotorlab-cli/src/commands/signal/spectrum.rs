@@ -145,6 +145,17 @@ pub fn spectrum(a: SpectrumArgs, ctx: &Context) -> Result<(), Failure> {
         .take(a.peaks)
         .collect();
     let mut warnings = sig.warnings.clone();
+    if a.lines.is_none() && a.nfft.is_none() && sig.len() < 8192 {
+        // QA: the shorter frame was used without a word
+        warnings.push(rotorlab_core::Warning::new(
+            "single_frame",
+            format!(
+                "the record ({} samples) is shorter than the default frame of 8192: one frame of the whole record, {:.4} Hz lines, no averaging (give --nfft for shorter, averaged frames)",
+                sig.len(),
+                s.resolution_hz
+            ),
+        ));
+    }
     let harmonics = match &a.harmonics {
         None => Vec::new(),
         Some(h) => {
@@ -394,7 +405,9 @@ pub fn psd(a: PsdArgs, ctx: &Context) -> Result<(), Failure> {
     let o = WelchOptions {
         window: Window::parse(&a.window).map_err(|e| anyhow!("--window: {e}"))?,
         nperseg: n,
-        noverlap: ((ov * n as f64).round() as usize).min(n.saturating_sub(1)),
+        // floor, as scipy's default nperseg // 2 (QA: 1001 samples at 50 % gave 501, not 500);
+        // the 1e-9 keeps 0.29 × 100 at 29
+        noverlap: ((ov * n as f64 + 1e-9).floor() as usize).min(n.saturating_sub(1)),
         detrend: Detrend::Constant,
     };
     let p = spectrum::welch(&sig.samples, sig.fs_hz, &sig.meta.unit.symbol, &o)?;
