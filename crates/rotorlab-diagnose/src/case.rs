@@ -14,6 +14,45 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// What kind of machine it is (used to choose standards and to weigh some rules).
+/// A quantity as written in a case file: text with a unit (`"45 deg"`, `"1500 rpm"`), or a bare
+/// TOML number, kept as its decimal text so that the quantity parser names the field and says
+/// whether the quantity needs a unit (QA: `orientation = 45` gave TOML's "invalid type:
+/// integer, expected a string" at the `[[points]]` line, not the field).
+#[derive(Debug, Clone, PartialEq)]
+struct Text(String);
+
+impl std::ops::Deref for Text {
+    type Target = str;
+    fn deref(&self) -> &str {
+        &self.0
+    }
+}
+
+impl<'de> Deserialize<'de> for Text {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = Text;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a value with its unit in quotes, e.g. \"45 deg\" or \"1500 rpm\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> std::result::Result<Text, E> {
+                Ok(Text(v.to_string()))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> std::result::Result<Text, E> {
+                Ok(Text(v.to_string()))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> std::result::Result<Text, E> {
+                Ok(Text(v.to_string()))
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> std::result::Result<Text, E> {
+                Ok(Text(v.to_string()))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum MachineType {
@@ -112,19 +151,19 @@ struct MachineFile {
     name: Option<String>,
     #[serde(rename = "type", default)]
     kind: MachineType,
-    power: Option<String>,
+    power: Option<Text>,
     stages: Option<u32>,
-    speed: Option<String>,
-    max_continuous_speed: Option<String>,
+    speed: Option<Text>,
+    max_continuous_speed: Option<Text>,
     support: Option<String>,
     group: Option<i64>,
     iso10816_class: Option<String>,
     api610_region: Option<String>,
-    line_frequency: Option<String>,
+    line_frequency: Option<Text>,
     poles: Option<u32>,
     rotor_bars: Option<u32>,
     #[serde(default)]
-    natural_frequencies: Vec<String>,
+    natural_frequencies: Vec<Text>,
     standards: Option<Vec<String>>,
 }
 
@@ -136,9 +175,9 @@ struct BearingFile {
     kind: BearingType,
     catalogue: Option<String>,
     elements: Option<usize>,
-    element_diameter: Option<String>,
-    pitch_diameter: Option<String>,
-    contact_angle: Option<String>,
+    element_diameter: Option<Text>,
+    pitch_diameter: Option<Text>,
+    contact_angle: Option<Text>,
     points: Option<Vec<String>>,
     #[serde(default = "one")]
     shaft_speed_ratio: f64,
@@ -173,9 +212,9 @@ struct BladeFile {
 #[serde(deny_unknown_fields)]
 struct BeltFile {
     name: String,
-    drive_diameter: String,
-    driven_diameter: String,
-    length: String,
+    drive_diameter: Text,
+    driven_diameter: Text,
+    length: Text,
     #[serde(default = "one")]
     shaft_speed_ratio: f64,
     points: Option<Vec<String>>,
@@ -191,15 +230,15 @@ struct CouplingFile {
 #[serde(deny_unknown_fields)]
 struct RecordFile {
     signal: Option<String>,
-    fs: Option<String>,
+    fs: Option<Text>,
     units: Option<String>,
-    speed: Option<String>,
+    speed: Option<Text>,
     keyphasor: Option<String>,
     spectrum: Option<String>,
     spectrum_units: Option<String>,
     spectrum_convention: Option<String>,
     spectrum_window: Option<String>,
-    phase_1x: Option<String>,
+    phase_1x: Option<Text>,
     load: Option<String>,
     label: Option<String>,
     #[serde(default)]
@@ -213,7 +252,7 @@ struct PointFile {
     name: String,
     location: Option<String>,
     direction: Direction,
-    orientation: Option<String>,
+    orientation: Option<Text>,
     sensor: Sensor,
     inline: RecordFile,
     records: Vec<RecordFile>,
@@ -225,7 +264,7 @@ struct PointHead {
     name: String,
     location: Option<String>,
     direction: Direction,
-    orientation: Option<String>,
+    orientation: Option<Text>,
     sensor: Sensor,
     #[serde(default)]
     records: Vec<RecordFile>,

@@ -518,3 +518,32 @@ fn a_dead_channel_leaves_its_point_out() {
     .to_string();
     assert!(e.contains("dead_channel"), "{e}");
 }
+
+/// A quantity written as a bare TOML number (QA: `orientation = 45` gave TOML's "invalid type:
+/// integer `45`, expected a string" at the `[[points]]` line): the error names the field and
+/// the units it needs; a bare number where SI is unambiguous (power in W) is accepted.
+#[test]
+fn bare_numbers_name_their_field() {
+    let head = "[machine]\ngroup = 2\nsupport = \"rigid\"\n";
+    for (line, field, needs) in [
+        ("orientation = 45\n", "points[0] (p).orientation", "deg"),
+        ("fs = 2560\n", "points[0] (p).fs", "Hz"),
+        ("phase_1x = 30.5\n", "points[0] (p).phase_1x", "deg"),
+    ] {
+        let e = parse(&format!(
+            "{head}[[points]]\nname = \"p\"\ndirection = \"horizontal\"\n{line}sensor = \"velocity\"\nsignal = \"x.csv:v\"\nspeed = \"1500 rpm\"\n"
+        ))
+        .unwrap_err();
+        assert!(
+            e.contains(field) && e.contains("has no unit") && e.contains(needs),
+            "{e}"
+        );
+    }
+    let e = parse(&format!("{head}{}", POINT.replace("\"1500 rpm\"", "1500"))).unwrap_err();
+    assert!(
+        e.contains("points[0] (p).speed") && e.contains("rpm"),
+        "{e}"
+    );
+    let c = parse(&format!("{head}power = 110000\n{POINT}")).unwrap();
+    assert_eq!(c.machine.power_w, Some(110000.0));
+}
