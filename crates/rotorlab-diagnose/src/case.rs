@@ -15,41 +15,26 @@ use std::path::{Path, PathBuf};
 
 /// What kind of machine it is (used to choose standards and to weigh some rules).
 /// A quantity as written in a case file: text with a unit (`"45 deg"`, `"1500 rpm"`), or a bare
-/// TOML number, kept as its decimal text so that the quantity parser names the field and says
-/// whether the quantity needs a unit (QA: `orientation = 45` gave TOML's "invalid type:
-/// integer, expected a string" at the `[[points]]` line, not the field).
-#[derive(Debug, Clone, PartialEq)]
+/// TOML number ([`rotorlab_core::units::Value`]), kept as its decimal text so that the quantity
+/// parser names the field and says whether the quantity needs a unit (QA: `orientation = 45`
+/// gave TOML's "invalid type: integer, expected a string" at the `[[points]]` line).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(from = "rotorlab_core::units::Value")]
 struct Text(String);
+
+impl From<rotorlab_core::units::Value> for Text {
+    fn from(v: rotorlab_core::units::Value) -> Text {
+        match v {
+            rotorlab_core::units::Value::Number(x) => Text(x.to_string()),
+            rotorlab_core::units::Value::Text(t) => Text(t),
+        }
+    }
+}
 
 impl std::ops::Deref for Text {
     type Target = str;
     fn deref(&self) -> &str {
         &self.0
-    }
-}
-
-impl<'de> Deserialize<'de> for Text {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = Text;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a value with its unit in quotes, e.g. \"45 deg\" or \"1500 rpm\"")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> std::result::Result<Text, E> {
-                Ok(Text(v.to_string()))
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> std::result::Result<Text, E> {
-                Ok(Text(v.to_string()))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> std::result::Result<Text, E> {
-                Ok(Text(v.to_string()))
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> std::result::Result<Text, E> {
-                Ok(Text(v.to_string()))
-            }
-        }
-        d.deserialize_any(V)
     }
 }
 
