@@ -53,12 +53,12 @@ pub struct MachineFile {
     pub name: Option<String>,
     /// rotor mass (ISO 21940-11)
     pub mass: Option<Value>,
-    /// one balancing speed
-    pub speed: Option<String>,
+    /// one balancing speed ("3000 rpm"; a bare number is refused by name: a speed needs a unit)
+    pub speed: Option<Value>,
     /// the balancing speeds; readings lists follow this order
-    pub speeds: Option<Vec<String>>,
+    pub speeds: Option<Vec<Value>>,
     /// maximum service (continuous) speed for ISO/API (default: the highest balancing speed)
-    pub service_speed: Option<String>,
+    pub service_speed: Option<Value>,
     /// ISO 21940-11 grade: 6.3, "G6.3" or "G 2.5"
     pub grade: Option<toml::Value>,
     /// static journal loads (mass units) per plane, for API 4W/N
@@ -246,9 +246,9 @@ pub struct ModalFile {
     /// "N" or "N+2"
     pub method: ModalMethod,
     /// the balancing speed used for each mode (one of machine.speeds, near its critical)
-    pub speeds: Option<Vec<String>>,
+    pub speeds: Option<Vec<Value>>,
     /// speed at which the model's mode shapes are computed (default: the first modal speed)
-    pub shape_speed: Option<String>,
+    pub shape_speed: Option<Value>,
 }
 
 /// `[[residual_checks]]`: the API six-position residual unbalance test of one plane.
@@ -567,13 +567,16 @@ fn si(v: &Value, q: Quantity, field: &str) -> Result<f64> {
         .map_err(|e| BalanceError::invalid(field, e.to_string().replace(&format!("{field}: "), "")))
 }
 
-fn speed(field: &str, s: &str) -> Result<f64> {
-    let w = units::parse(s, Quantity::AngularSpeed)
-        .map_err(|e| BalanceError::invalid(field, e.to_string()))?;
+fn speed(field: &str, v: &Value) -> Result<f64> {
+    // QA: `speed = 1800` gave TOML's "invalid type: integer, expected a string"
+    let w = si(v, Quantity::AngularSpeed, field)?;
     if w <= 0.0 {
         return Err(BalanceError::invalid(
             field,
-            format!("speed '{s}' must be > 0 (balancing is done running)"),
+            format!(
+                "speed {} rpm must be > 0 (balancing is done running)",
+                units::rad_s_to_rpm(w)
+            ),
         ));
     }
     Ok(w)

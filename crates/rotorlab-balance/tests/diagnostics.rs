@@ -435,3 +435,26 @@ fn residual_phase_of_an_exact_fit() {
         .unwrap();
     assert!(ls.predicted_residual.iter().all(|p| p.phase_is_defined()));
 }
+
+/// A balancing speed written as a bare TOML number (QA round four: `speed = 1800` gave TOML's
+/// "invalid type: integer `1800`, expected a string"): the error names the field and the
+/// units a speed needs, for `speed`, `speeds[k]` and `service_speed`.
+#[test]
+fn bare_speed_names_its_field() {
+    let rest = "[[planes]]\nname = \"P\"\nradius = \"100 mm\"\n[[sensors]]\nname = \"S\"\nunits = \"um pp\"\n[[runs]]\nname = \"as found\"\nreadings = { S = \"40@120\" }\n";
+    for (machine, field) in [
+        ("speed = 1800", "machine.speed"),
+        ("speeds = [\"1500 rpm\", 3000]", "machine.speeds[1]"),
+        (
+            "speed = \"3000 rpm\"\nservice_speed = 3600",
+            "machine.service_speed",
+        ),
+    ] {
+        let m = err(&format!("[machine]\n{machine}\n{rest}")).to_string();
+        assert!(
+            m.starts_with(&format!("{field}: ")) && m.contains("has no unit") && m.contains("rpm"),
+            "{m}"
+        );
+        assert_eq!(m.matches(field).count(), 1, "{m}");
+    }
+}
