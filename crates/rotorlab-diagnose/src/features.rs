@@ -1140,7 +1140,8 @@ pub const ENVELOPE_BANDS: usize = 4;
 /// (up to [`ENVELOPE_BANDS`], none overlapping a chosen one by more than half the narrower
 /// one's width) and the whole band are demodulated too, and the band whose defect lines stand
 /// out most ([`defect_score`]) is kept; when none shows a defect line present, the most
-/// impulsive cell is kept (`band_selection` says which).
+/// impulsive cell is kept (`band_selection` says which). When the most impulsive band already
+/// shows a defect line with harmonics 2–4 present, the others are not demodulated.
 fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatures> {
     let fr = setup.speed_hz;
     let min_bw = min_band_width(setup.bearings, fr);
@@ -1169,6 +1170,11 @@ fn envelope_features(sig: &Signal, setup: &RecordSetup) -> Result<EnvelopeFeatur
         "kurtogram".into()
     };
     let mut best_score = defect_score(&best);
+    // a defect line with all its harmonics in the most impulsive band: nothing to look for
+    // elsewhere (saves the other demodulations, ~40 % of a CWRU case's time)
+    if best_score.0 == 4 {
+        return Ok(best);
+    }
     for c in candidates.into_iter().filter(|c| *c != first) {
         let e = envelope_in_band(sig, setup, c)?;
         let sc = defect_score(&e);
