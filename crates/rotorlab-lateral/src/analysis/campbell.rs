@@ -19,8 +19,22 @@ use rotorlab_core::units::{rad_s_to_hz, rad_s_to_rpm};
 use serde::Serialize;
 use std::sync::Arc;
 
-/// MAC below which a tracking step is reported as ambiguous.
+/// MAC below which a tracking step is reported as ambiguous. A critical-speed or threshold
+/// bracket over such a step is not searched, and a root search whose best candidate falls below
+/// it (the line was lost inside the bracket) is rejected.
 pub const TRACKING_MAC_WARN: f64 = 0.8;
+
+/// Relative residual a critical speed must meet at its converged speed:
+/// |ω_d − n·Ω| ≤ `CRITICAL_RESIDUAL_REL`·n·Ω. Brent's speed tolerance (1e-9·Ω) leaves a residual
+/// of about 1e-9·|dω_d/dΩ − n|·Ω at a true crossing; a search that closed in on a jump of the
+/// tracked line (a different root on each side) leaves the size of the jump.
+pub const CRITICAL_RESIDUAL_REL: f64 = 1e-6;
+
+/// Damping ratio from which a crossing of n·Ω is not a critical speed: a single-degree-of-freedom
+/// system with ζ ≥ 1/√2 has no resonance peak at all (|H(ω)| falls monotonically), so the
+/// crossing of such a heavily damped, nearly real root is not reported (warning
+/// `critical_speed_overdamped`).
+pub const CRITICAL_MAX_DAMPING_RATIO: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
 /// Options of a Campbell analysis.
 #[derive(Clone)]
@@ -261,6 +275,20 @@ fn solve_at(
     }
 }
 
+/// Outcome of one root search over a bracket of a tracked line.
+enum Crossing {
+    /// Brent's result: the speed (rad/s), the function value there, the root taken there
+    Found {
+        speed: f64,
+        residual: f64,
+        pair: EigenPair,
+        converged: bool,
+        degenerate: bool,
+    },
+    /// at `speed` (rad/s) no root continued the line (best shape MAC `mac`)
+    Lost { speed: f64, mac: f64 },
+}
+
 fn degenerate(pairs: &[EigenPair], i: usize) -> bool {
     let li = pairs[i].lambda;
     pairs
@@ -350,28 +378,59 @@ pub fn campbell(
     // chosen[s][l] = index into per_speed[s].pairs
     let mut chosen: Vec<Vec<usize>> = vec![(0..n_lines).collect()];
     let mut macs: Vec<Vec<Option<f64>>> = vec![vec![Some(1.0); n_lines]];
+    let mut per_speed = per_speed;
+    let mut whirl_iteration = whirl_iteration;
+    let mut wdrv = driver.clone();
     for s in 1..speeds.len() {
+        // a weak match may only mean that the line's root is missing from the candidates (a
+        // root entering lower down pushed it out of the solver's n_roots): the speed is then
+        // solved again with twice, then four times as many roots before the match stands
+        let mut n_asked = n_roots;
+        let m = loop {
+            let (before, after) = per_speed.split_at_mut(s);
+            let prev_pairs = &before[s - 1].pairs;
+            let prev: Vec<(&[c64], c64)> = chosen[s - 1]
+                .iter()
+                .map(|&i| (prev_pairs[i].vector.as_slice(), prev_pairs[i].lambda))
+                .collect();
+            let cand_pairs = &after[0].pairs;
+            if cand_pairs.len() < n_lines {
+                return Err(LateralError::invalid(
+                    "modes",
+                    format!(
+                        "only {} oscillating modes found at {:.1} rpm for {n_lines} tracked lines",
+                        cand_pairs.len(),
+                        rad_s_to_rpm(speeds[s])
+                    ),
+                ));
+            }
+            let cand: Vec<(&[c64], c64)> = cand_pairs
+                .iter()
+                .map(|p| (p.vector.as_slice(), p.lambda))
+                .collect();
+            let m = match_modes(&prev, &cand);
+            let weak = m.iter().enumerate().any(|(l, (_, mv))| {
+                *mv < TRACKING_MAC_WARN && !degenerate(prev_pairs, chosen[s - 1][l])
+            });
+            if !weak || n_asked >= 4 * n_roots || n_asked >= asm.ndof {
+                break m;
+            }
+            n_asked = (2 * n_asked).min(asm.ndof);
+            let again = solve_at(model, &asm, &mut wdrv, speeds[s], n_asked, Some(prev_pairs))?;
+            for w in &again.warnings {
+                if !w.is_repeated_in(&warnings) {
+                    warnings.push(w.clone());
+                }
+            }
+            if let Some(wi) = again.whirl {
+                whirl_iteration = Some(match whirl_iteration {
+                    Some(a) => a.merge(wi),
+                    None => wi,
+                });
+            }
+            after[0] = again;
+        };
         let prev_pairs = &per_speed[s - 1].pairs;
-        let prev: Vec<(&[c64], c64)> = chosen[s - 1]
-            .iter()
-            .map(|&i| (prev_pairs[i].vector.as_slice(), prev_pairs[i].lambda))
-            .collect();
-        let cand_pairs = &per_speed[s].pairs;
-        if cand_pairs.len() < n_lines {
-            return Err(LateralError::invalid(
-                "modes",
-                format!(
-                    "only {} oscillating modes found at {:.1} rpm for {n_lines} tracked lines",
-                    cand_pairs.len(),
-                    rad_s_to_rpm(speeds[s])
-                ),
-            ));
-        }
-        let cand: Vec<(&[c64], c64)> = cand_pairs
-            .iter()
-            .map(|p| (p.vector.as_slice(), p.lambda))
-            .collect();
-        let m = match_modes(&prev, &cand);
         let mut row = Vec::with_capacity(n_lines);
         let mut mrow = Vec::with_capacity(n_lines);
         for (l, (j, mv)) in m.into_iter().enumerate() {
@@ -436,7 +495,18 @@ pub fn campbell(
         };
         lines.push(line);
     }
-    // --- critical speeds: brackets where a line crosses order×Ω, refined in parallel
+    // the weakest tracking step of line `l` over the steps s → s+1, …, t-1 → t below
+    // TRACKING_MAC_WARN (a step after a repeated root has no defined MAC and is not a jump)
+    let jump = |l: usize, s: usize, t: usize| -> Option<f64> {
+        (s + 1..=t)
+            .filter_map(|k| lines[l].mac[k])
+            .filter(|m| *m < TRACKING_MAC_WARN)
+            .min_by(|a, b| a.total_cmp(b))
+    };
+    let rpm = |s: usize| rad_s_to_rpm(speeds[s]);
+    let hz = |l: usize, s: usize| lines[l].damped_frequency_hz[s];
+    // --- critical speeds: brackets where a line crosses order×Ω, refined in parallel; a
+    // bracket over a tracking jump is not a crossing (the line is a different root on each side)
     let mut brackets = Vec::new();
     for order in &opts.orders {
         for (l, line) in lines.iter().enumerate() {
@@ -449,18 +519,32 @@ pub fn campbell(
                 if f0.signum() == f1.signum() && f1 != 0.0 {
                     continue;
                 }
+                if let Some(m) = jump(l, s, s + 1) {
+                    warnings.push(Warning::new(
+                        "critical_speed_rejected",
+                        format!(
+                            "mode {}, order {order}: no critical speed reported between {:.1} and {:.1} rpm: the tracked line passes {order}×speed there only by jumping to another root ({:.2} Hz → {:.2} Hz, MAC {m:.2}); refine the speed grid",
+                            l + 1,
+                            rpm(s),
+                            rpm(s + 1),
+                            hz(l, s),
+                            hz(l, s + 1)
+                        ),
+                    ));
+                    continue;
+                }
                 brackets.push((*order, l, s, f0, f1));
             }
         }
     }
-    // refine where `g(root, speed)` of line `l` changes sign between speeds s and s + 1
+    // refine where `g(root, speed)` of line `l` changes sign between speeds s and t
     let crossing = |l: usize,
                     s: usize,
                     t: usize,
                     f0: f64,
                     f1: f64,
                     g: &dyn Fn(&EigenPair, f64) -> f64|
-     -> Result<(f64, EigenPair, bool, bool), LateralError> {
+     -> Result<Crossing, LateralError> {
         let mut drv = driver.clone();
         // the line's eigenvector at both ends, or the eigenspace of its degenerate group
         let span = |k: usize| -> Vec<&[c64]> {
@@ -485,30 +569,57 @@ pub fn campbell(
         // refinement was ~8 % of a 200-speed sweep)
         let n_ref = (chosen[s][l].max(chosen[t][l]) + 1 + sa.len().max(sb.len()) + 3).min(n_roots);
         let start = &per_speed[s].pairs[..n_ref.min(per_speed[s].pairs.len())];
-        let mut last: Option<(EigenPair, bool)> = None;
+        // every evaluated speed with the root taken there (and whether it is degenerate)
+        let mut evaluated: Vec<(f64, EigenPair, bool)> = Vec::new();
+        let mut lost: Option<(f64, f64)> = None;
         let mut eval = |w: f64| -> Result<f64, rotorlab_core::CoreError> {
-            let r = solve_at(model, &asm, &mut drv, w, n_ref, Some(start))
-                .map_err(|e| rotorlab_core::CoreError::invalid("root search", e.to_string()))?;
             // the tracking cost of match_modes: shape (in the eigenspace) first, frequency after
+            let shape =
+                |p: &EigenPair| subspace_mac(&sa, &p.vector).max(subspace_mac(&sb, &p.vector));
             let cost = |p: &EigenPair| {
-                let shape = subspace_mac(&sa, &p.vector).max(subspace_mac(&sb, &p.vector));
                 let df = (p.lambda.im - fa).abs().min((p.lambda.im - fb).abs());
-                (1.0 - shape) + 0.05 * (df / fa.abs().max(fb.abs()).max(1e-300)).min(1.0)
+                (1.0 - shape(p)) + 0.05 * (df / fa.abs().max(fb.abs()).max(1e-300)).min(1.0)
             };
-            let k = (0..r.pairs.len())
-                .min_by(|&a, &b| cost(&r.pairs[a]).total_cmp(&cost(&r.pairs[b])))
-                .ok_or_else(|| rotorlab_core::CoreError::invalid("root search", "no modes"))?;
+            // as in the tracking: when no root continues the line, roots entering lower down
+            // may have pushed it out of the n_ref asked for; ask for more before giving up
+            let mut n_try = n_ref;
+            let (r, k) = loop {
+                let r = solve_at(model, &asm, &mut drv, w, n_try, Some(start))
+                    .map_err(|e| rotorlab_core::CoreError::invalid("root search", e.to_string()))?;
+                let k = (0..r.pairs.len())
+                    .min_by(|&a, &b| cost(&r.pairs[a]).total_cmp(&cost(&r.pairs[b])))
+                    .ok_or_else(|| rotorlab_core::CoreError::invalid("root search", "no modes"))?;
+                if shape(&r.pairs[k]) >= TRACKING_MAC_WARN
+                    || n_try >= 4 * n_roots
+                    || n_try >= asm.ndof
+                {
+                    break (r, k);
+                }
+                n_try = (2 * n_try).max(n_roots).min(asm.ndof);
+            };
             let best = r.pairs[k].clone();
+            let m = shape(&best);
+            if m < TRACKING_MAC_WARN {
+                // no root at this speed continues the line: the search would follow another one
+                lost = Some((w, m));
+                return Err(rotorlab_core::CoreError::invalid(
+                    "root search",
+                    "the tracked line was lost",
+                ));
+            }
             let f = g(&best, w);
-            last = Some((best, degenerate(&r.pairs, k)));
+            evaluated.push((w, best, degenerate(&r.pairs, k)));
             Ok(f)
         };
         let (a, b) = (speeds[s], speeds[t]);
-        let root = brent(&mut eval, a, b, f0, f1, 1e-9 * b.max(1.0), 60)
-            .map_err(|e| LateralError::analysis("root search over speed", e))?;
-        let (pair, degen) = match &last {
-            Some(p) if root.evaluations > 0 => p.clone(),
-            _ => {
+        let result = brent(&mut eval, a, b, f0, f1, 1e-9 * b.max(1.0), 60);
+        if let Some((w, mac)) = lost {
+            return Ok(Crossing::Lost { speed: w, mac });
+        }
+        let root = result.map_err(|e| LateralError::analysis("root search over speed", e))?;
+        let (pair, degenerate) = match evaluated.iter().rev().find(|e| e.0 == root.x) {
+            Some((_, p, d)) => (p.clone(), *d),
+            None => {
                 let k = if root.x == a { s } else { t };
                 (
                     per_speed[k].pairs[chosen[k][l]].clone(),
@@ -516,12 +627,66 @@ pub fn campbell(
                 )
             }
         };
-        Ok((root.x, pair, root.converged, degen))
+        Ok(Crossing::Found {
+            speed: root.x,
+            residual: root.fx,
+            pair,
+            converged: root.converged,
+            degenerate,
+        })
     };
-    let refine = |&(order, l, s, f0, f1): &(f64, usize, usize, f64, f64)| -> Result<CriticalSpeed, LateralError> {
-        let (w, pair, converged, degen) =
-            crossing(l, s, s + 1, f0, f1, &|p: &EigenPair, w: f64| p.lambda.im - order * w)?;
-        Ok(CriticalSpeed {
+    let refine = |&(order, l, s, f0, f1): &(f64, usize, usize, f64, f64)| -> Result<Result<CriticalSpeed, Warning>, LateralError> {
+        let c = crossing(l, s, s + 1, f0, f1, &|p: &EigenPair, w: f64| p.lambda.im - order * w)?;
+        let head = format!(
+            "mode {}, order {order}: no critical speed reported between {:.1} and {:.1} rpm",
+            l + 1,
+            rpm(s),
+            rpm(s + 1)
+        );
+        let (w, residual, pair, converged, degen) = match c {
+            Crossing::Lost { speed, mac } => {
+                return Ok(Err(Warning::new(
+                    "critical_speed_rejected",
+                    format!(
+                        "{head}: no root at {:.1} rpm continues the tracked line (MAC {mac:.2}); refine the speed grid",
+                        rad_s_to_rpm(speed)
+                    ),
+                )));
+            }
+            Crossing::Found {
+                speed,
+                residual,
+                pair,
+                converged,
+                degenerate,
+            } => (speed, residual, pair, converged, degenerate),
+        };
+        // a real crossing: ω_d = order·Ω at the converged speed
+        if converged && residual.abs() > CRITICAL_RESIDUAL_REL * order * w {
+            return Ok(Err(Warning::new(
+                "critical_speed_rejected",
+                format!(
+                    "{head}: the line's damped frequency jumps across {order}×speed near {:.1} rpm ({:.4} Hz from {:.4} Hz) instead of crossing it; refine the speed grid",
+                    rad_s_to_rpm(w),
+                    rad_s_to_hz(pair.lambda.im),
+                    rad_s_to_hz(order * w)
+                ),
+            )));
+        }
+        if let Some(z) = pair.damping_ratio()
+            && z >= CRITICAL_MAX_DAMPING_RATIO
+        {
+            return Ok(Err(Warning::new(
+                "critical_speed_overdamped",
+                format!(
+                    "mode {}, order {order}: the crossing at {:.1} rpm ({:.4} Hz) is of a root with damping ratio {z:.3} ≥ 1/√2, which has no resonance peak; not reported as a critical speed",
+                    l + 1,
+                    rad_s_to_rpm(w),
+                    rad_s_to_hz(pair.lambda.im)
+                ),
+            )));
+        }
+        Ok(Ok(CriticalSpeed {
             speed_rpm: rad_s_to_rpm(w),
             speed_rad_s: w,
             frequency_hz: rad_s_to_hz(pair.lambda.im),
@@ -536,16 +701,22 @@ pub fn campbell(
             log_dec: pair.log_dec(),
             damping_ratio: pair.damping_ratio(),
             converged,
-        })
+        }))
     };
-    let refined: Vec<Result<CriticalSpeed, LateralError>> = if opts.parallel {
+    let refined: Vec<Result<Result<CriticalSpeed, Warning>, LateralError>> = if opts.parallel {
         brackets.par_iter().map(refine).collect()
     } else {
         brackets.iter().map(refine).collect()
     };
     let mut critical = Vec::with_capacity(refined.len());
     for c in refined {
-        let c = c?;
+        let c = match c? {
+            Ok(c) => c,
+            Err(w) => {
+                warnings.push(w);
+                continue;
+            }
+        };
         if !c.converged {
             warnings.push(Warning::new(
                 "critical_speed_unconverged",
@@ -581,39 +752,90 @@ pub fn campbell(
             if let Some(p) = prev
                 && sign(root(p)) * sign(root(s)) < 0
             {
-                tbrackets.push((l, p, s, root(p).lambda.re, root(s).lambda.re));
+                if let Some(m) = jump(l, p, s) {
+                    warnings.push(Warning::new(
+                        "threshold_rejected",
+                        format!(
+                            "mode {}: no instability threshold reported between {:.1} and {:.1} rpm: the tracked line's log decrement changes sign there only by jumping to another root ({:.2} Hz → {:.2} Hz, MAC {m:.2}); refine the speed grid",
+                            l + 1,
+                            rpm(p),
+                            rpm(s),
+                            hz(l, p),
+                            hz(l, s)
+                        ),
+                    ));
+                } else {
+                    tbrackets.push((l, p, s, root(p).lambda.re, root(s).lambda.re));
+                }
             }
             prev = Some(s);
         }
     }
-    let refine_threshold =
-        |&(l, s, t, f0, f1): &(usize, usize, usize, f64, f64)| -> Result<Threshold, LateralError> {
-            let (w, pair, converged, _) =
-                crossing(l, s, t, f0, f1, &|p: &EigenPair, _| p.lambda.re)?;
-            let (shape, whirl) = super::modal::node_shapes(model, &pair.vector);
-            Ok(Threshold {
-                mode: l + 1,
-                speed_rpm: rad_s_to_rpm(w),
-                speed_rad_s: w,
-                frequency_hz: rad_s_to_hz(pair.lambda.im),
-                whirl,
-                kind: if f1 > 0.0 {
-                    ThresholdKind::Onset
-                } else {
-                    ThresholdKind::Recovery
-                },
-                converged,
-                shape,
-            })
-        };
-    let trefined: Vec<Result<Threshold, LateralError>> = if opts.parallel {
+    let refine_threshold = |&(l, s, t, f0, f1): &(usize, usize, usize, f64, f64)| -> Result<Result<Threshold, Warning>, LateralError> {
+        let head = format!(
+            "mode {}: no instability threshold reported between {:.1} and {:.1} rpm",
+            l + 1,
+            rpm(s),
+            rpm(t)
+        );
+        let (w, residual, pair, converged) =
+            match crossing(l, s, t, f0, f1, &|p: &EigenPair, _| p.lambda.re)? {
+                Crossing::Lost { speed, mac } => {
+                    return Ok(Err(Warning::new(
+                        "threshold_rejected",
+                        format!(
+                            "{head}: no root at {:.1} rpm continues the tracked line (MAC {mac:.2}); refine the speed grid",
+                            rad_s_to_rpm(speed)
+                        ),
+                    )));
+                }
+                Crossing::Found {
+                    speed,
+                    residual,
+                    pair,
+                    converged,
+                    ..
+                } => (speed, residual, pair, converged),
+            };
+        if converged && residual.abs() > CRITICAL_RESIDUAL_REL * pair.lambda.norm() {
+            return Ok(Err(Warning::new(
+                "threshold_rejected",
+                format!(
+                    "{head}: Re λ of the line jumps across 0 near {:.1} rpm (to {residual:.4e} 1/s) instead of crossing it; refine the speed grid",
+                    rad_s_to_rpm(w)
+                ),
+            )));
+        }
+        let (shape, whirl) = super::modal::node_shapes(model, &pair.vector);
+        Ok(Ok(Threshold {
+            mode: l + 1,
+            speed_rpm: rad_s_to_rpm(w),
+            speed_rad_s: w,
+            frequency_hz: rad_s_to_hz(pair.lambda.im),
+            whirl,
+            kind: if f1 > 0.0 {
+                ThresholdKind::Onset
+            } else {
+                ThresholdKind::Recovery
+            },
+            converged,
+            shape,
+        }))
+    };
+    let trefined: Vec<Result<Result<Threshold, Warning>, LateralError>> = if opts.parallel {
         tbrackets.par_iter().map(refine_threshold).collect()
     } else {
         tbrackets.iter().map(refine_threshold).collect()
     };
     let mut thresholds = Vec::with_capacity(trefined.len());
     for t in trefined {
-        let t = t?;
+        let t = match t? {
+            Ok(t) => t,
+            Err(w) => {
+                warnings.push(w);
+                continue;
+            }
+        };
         if !t.converged {
             warnings.push(Warning::new(
                 "threshold_unconverged",

@@ -1,0 +1,148 @@
+//! Regressions from the independent QA review of the rotor analyses (models in testdata/qa/,
+//! references in testdata/ross/qa_*.json made by tools/ross/qa_*.py).
+
+mod common;
+use common::*;
+use rotorlab_lateral::analysis::campbell::{CampbellOptions, CampbellResult, campbell};
+use rotorlab_lateral::analysis::modal::{ModalOptions, modal};
+use rotorlab_lateral::{RotorModel, load_model};
+use std::f64::consts::PI;
+
+fn rpm_grid(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| (a + (b - a) * i as f64 / (n - 1) as f64) * PI / 30.0)
+        .collect()
+}
+
+fn run(model: &RotorModel, n: usize, modes: usize, orders: &[f64]) -> CampbellResult {
+    campbell(
+        model,
+        &rpm_grid(0.0, 15000.0, n),
+        &CampbellOptions {
+            n_modes: modes,
+            orders: orders.to_vec(),
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
+/// Every reported critical speed must be a real crossing: an independent `modal` solution at
+/// that speed has a root with ω_d = order·Ω to 1e-6 (the campbell acceptance test is 1e-6 of
+/// order·Ω; Brent's 1e-9·Ω speed tolerance leaves ~1e-9), damped below 1/√2.
+fn assert_real_crossings(model: &RotorModel, r: &CampbellResult) {
+    for c in &r.critical_speeds {
+        let m = modal(
+            model,
+            c.speed_rad_s,
+            &ModalOptions {
+                n_modes: 40,
+                undamped: false,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let target = c.order * c.speed_rad_s;
+        let best = m
+            .modes
+            .iter()
+            .filter(|x| x.category.is_oscillatory())
+            .min_by(|a, b| {
+                (a.damped_frequency_rad_s - target)
+                    .abs()
+                    .total_cmp(&(b.damped_frequency_rad_s - target).abs())
+            })
+            .unwrap();
+        assert!(
+            rel(best.damped_frequency_rad_s, target) < 1e-6,
+            "critical speed {:.2} rpm (order {}, mode {}): nearest root {:.4} Hz, order x speed {:.4} Hz",
+            c.speed_rpm,
+            c.order,
+            c.mode,
+            best.damped_frequency_hz,
+            target / (2.0 * PI)
+        );
+        assert!(best.damping_ratio.unwrap() < std::f64::consts::FRAC_1_SQRT_2);
+    }
+}
+
+/// QA issue 1: with PCHIP bearing tables and 80 kN·s/m low-speed damping, a heavily damped
+/// (ζ ≈ 0.99) pair turns oscillatory near 1400 rpm; it pushed the ~1030 Hz mode out of the
+/// solver's roots, line 5 jumped 1024.8 → 13.6 → 1041 Hz and the crossing search reported
+/// "critical speeds" at 1350.6 rpm (14.79 Hz) and 1602.5 rpm (1036 Hz), marked converged.
+/// ROSS (every root, no tracking: testdata/ross/qa_m3_critical_speeds.json) has exactly two 1×
+/// crossings below 15000 rpm. Tolerance 1e-7: same elements and PCHIP tables; rotorlab's
+/// Brent tolerance is 1e-9·Ω and ROSS's brentq 1e-12 rad/s.
+#[test]
+fn m3_critical_speeds_are_the_ross_crossings() {
+    let model = load_model(&repo("testdata/qa/m3_speed_tables.toml")).unwrap();
+    let reference = json("testdata/ross/qa_m3_critical_speeds.json");
+    let want: Vec<f64> = reference["critical_speeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["speed_rpm"].as_f64().unwrap())
+        .collect();
+    assert_eq!(want.len(), 2);
+    for n in [61, 121] {
+        let r = run(&model, n, 6, &[1.0]);
+        let got: Vec<f64> = r.critical_speeds.iter().map(|c| c.speed_rpm).collect();
+        assert_eq!(got.len(), want.len(), "{n} speeds: {got:?}");
+        for (g, w) in got.iter().zip(&want) {
+            assert!(
+                rel(*g, *w) < 1e-7,
+                "{n} speeds: {g} rpm against ROSS {w} rpm"
+            );
+        }
+        assert!(r.critical_speeds.iter().all(|c| c.converged));
+        assert_real_crossings(&model, &r);
+        // the line of the ~1000 Hz mode no longer jumps to the heavily damped pair
+        let line5 = &r.modes[4];
+        assert!(
+            line5.damped_frequency_hz.iter().all(|f| *f > 900.0),
+            "{n} speeds: line 5 {:?}",
+            line5.damped_frequency_hz
+        );
+    }
+}
+
+/// A bracket over a tracking jump is not searched: on a 7-speed grid (2500 rpm steps) line 2
+/// passes 5×Ω between 2500 and 5000 rpm only by changing root (210 → 404 Hz, MAC 0.58). The
+/// bracket gives the warning `critical_speed_rejected` naming the interval and the mode, and
+/// every row that is reported is a real crossing (a line on the coarse grid can carry a root
+/// that no line of the 61-speed grid carries, so the row sets differ, but not in kind).
+/// (Before, this grid reported e.g. 2566.8 rpm at 580.34 Hz for order 8, which is 342 Hz.)
+#[test]
+fn a_bracket_over_a_tracking_jump_is_rejected_with_a_warning() {
+    let model = load_model(&repo("testdata/qa/m3_speed_tables.toml")).unwrap();
+    let orders = [1.0, 2.0, 3.0, 5.0, 8.0];
+    let coarse = run(&model, 7, 4, &orders);
+    let fine = run(&model, 61, 4, &orders);
+    let w = coarse
+        .warnings
+        .iter()
+        .find(|w| w.code == "critical_speed_rejected")
+        .expect("a rejected bracket");
+    assert!(
+        w.message.contains("mode 2, order 5")
+            && w.message.contains("between 2500.0 and 5000.0 rpm"),
+        "{}",
+        w.message
+    );
+    assert_real_crossings(&model, &coarse);
+    assert_real_crossings(&model, &fine);
+    // the backward 1× critical of ROSS (testdata/ross/qa_m3_critical_speeds.json) is found on
+    // both grids
+    let ross_b =
+        json("testdata/ross/qa_m3_critical_speeds.json")["critical_speeds"][1]["speed_rpm"]
+            .as_f64()
+            .unwrap();
+    for r in [&coarse, &fine] {
+        assert!(
+            r.critical_speeds
+                .iter()
+                .any(|c| c.order == 1.0 && rel(c.speed_rpm, ross_b) < 1e-7)
+        );
+    }
+    assert!(!coarse.critical_speeds.is_empty());
+}
