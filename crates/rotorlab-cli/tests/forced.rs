@@ -418,3 +418,82 @@ fn stability_internal_damping_onset() {
             .contains("Onset of instability")
     );
 }
+
+/// QA issue 2: the unbalance response of the unstable QA fan (testdata/qa/m2_unstable_fan.toml;
+/// ROSS: smallest log dec −0.031059 at 5000 rpm, testdata/ross/qa_m2_log_dec.json) warns
+/// `unstable_at_speed` in the JSON warnings and on stderr, naming the range and the log dec
+/// (printed to 4 decimals); the amplitudes are the formal solution and stay as they are; a
+/// synchronous FRF over the same speeds and an FRF at 6000 rpm warn too, a stable friswell
+/// sweep does not.
+#[test]
+fn unstable_rotor_forced_response_is_warned_about() {
+    let model = repo("testdata/qa/m2_unstable_fan.toml");
+    let args = [
+        "unbalance",
+        &model,
+        "-u",
+        "16:200g*mm",
+        "--speeds",
+        "5000rpm..7000rpm:5",
+        "--probe",
+        "16",
+    ];
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let v = json(&with_json);
+    let w = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|w| w["code"] == "unstable_at_speed")
+        .expect("unstable_at_speed");
+    let msg = w["message"].as_str().unwrap();
+    assert!(
+        msg.contains("5000.0–7000.0 rpm") && msg.contains("-0.0311"),
+        "{msg}"
+    );
+    let (code, _, err) = run(&args);
+    assert_eq!(code, 0);
+    assert!(err.contains("unstable"), "{err}");
+    for extra in [
+        &["--synchronous", "--frequencies", "5000rpm..7000rpm:5"][..],
+        &["--speed", "6000rpm", "--frequencies", "50Hz..150Hz:5"][..],
+    ] {
+        let mut a = vec![
+            "frf",
+            model.as_str(),
+            "--input",
+            "16x",
+            "--output",
+            "16x",
+            "--json",
+        ];
+        a.extend_from_slice(extra);
+        let v = json(&a);
+        assert!(
+            v["warnings"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|w| w["code"] == "unstable_at_speed"),
+            "{a:?}: {}",
+            v["warnings"]
+        );
+    }
+    let stable = json(&[
+        "unbalance",
+        &repo("examples/friswell_5_9_1.toml"),
+        "-u",
+        "2:1e-4kg*m",
+        "--speeds",
+        "0rpm..4000rpm:9",
+        "--json",
+    ]);
+    assert!(
+        !stable["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w["code"] == "unstable_at_speed")
+    );
+}

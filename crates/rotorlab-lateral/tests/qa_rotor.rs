@@ -5,6 +5,8 @@ mod common;
 use common::*;
 use rotorlab_lateral::analysis::campbell::{CampbellOptions, CampbellResult, campbell};
 use rotorlab_lateral::analysis::modal::{ModalOptions, modal};
+use rotorlab_lateral::analysis::response::{Unbalance, UnbalanceOptions, unbalance_response};
+use rotorlab_lateral::analysis::unstable::sweep_stability;
 use rotorlab_lateral::{RotorModel, load_model};
 use std::f64::consts::PI;
 
@@ -145,4 +147,66 @@ fn a_bracket_over_a_tracking_jump_is_rejected_with_a_warning() {
         );
     }
     assert!(!coarse.critical_speeds.is_empty());
+}
+
+/// QA issue 2: the overhung fan with a cross-coupled seal is unstable from 32.0 rpm (ROSS:
+/// testdata/ross/qa_m2_log_dec.json). The unbalance response warns `unstable_at_speed` with the
+/// range and the smallest log decrement, which equals ROSS's at that speed (1e-6: the same
+/// element formulation gives frequencies to ~1e-8; the log decrement is a ratio of a small
+/// real part). The amplitudes are unchanged (the formal solution).
+#[test]
+fn m2_unbalance_response_of_an_unstable_rotor_is_warned_about() {
+    let model = load_model(&repo("testdata/qa/m2_unstable_fan.toml")).unwrap();
+    let reference = json("testdata/ross/qa_m2_log_dec.json");
+    let ross_ld = |rpm: f64| {
+        reference["speeds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["speed_rpm"].as_f64().unwrap() == rpm)
+            .unwrap()["min_log_dec"]
+            .as_f64()
+            .unwrap()
+    };
+    let speeds = rpm_grid(5000.0, 7000.0, 5);
+    let opts = UnbalanceOptions {
+        unbalances: vec![Unbalance {
+            node: 16,
+            magnitude: 2e-4,
+            angle: 0.0,
+        }],
+        parallel: true,
+        ..Default::default()
+    };
+    let r = unbalance_response(&model, &speeds, &opts).unwrap();
+    let w = r
+        .warnings
+        .iter()
+        .find(|w| w.code == "unstable_at_speed")
+        .expect("unstable_at_speed");
+    assert!(w.message.contains("5000.0–7000.0 rpm"), "{}", w.message);
+    let s = sweep_stability(&model, &speeds).unwrap();
+    assert_eq!(s.unstable_ranges_rpm.len(), 1);
+    assert!(rel(s.unstable_ranges_rpm[0][0], 5000.0) < 1e-12);
+    assert!(rel(s.unstable_ranges_rpm[0][1], 7000.0) < 1e-12);
+    assert_eq!(s.checked_speeds, 5);
+    // the smallest log dec is at 5000 rpm (it rises with speed)
+    assert_eq!(s.min_log_dec_speed_rpm.map(|v| v.round()), Some(5000.0));
+    assert!(rel(s.min_log_dec.unwrap(), ross_ld(5000.0)) < 1e-6);
+    // a long sweep is sampled and refined: the unstable range starts at the first grid speed
+    // above ROSS's onset (32.0 rpm), 40 rpm on a 10 rpm grid, and the smallest log dec found
+    // is no smaller than ROSS's at 1000 rpm (the minimum of the curve is near it)
+    let long = rpm_grid(0.0, 7000.0, 701);
+    let s = sweep_stability(&model, &long).unwrap();
+    let onset = reference["onset_rpm"].as_f64().unwrap();
+    assert!((30.0..40.0).contains(&onset));
+    assert_eq!(s.unstable_ranges_rpm.len(), 1);
+    assert!(rel(s.unstable_ranges_rpm[0][0], 40.0) < 1e-12, "{:?}", s);
+    assert!(rel(s.unstable_ranges_rpm[0][1], 7000.0) < 1e-12);
+    assert!(s.checked_speeds < 40, "{} solutions", s.checked_speeds);
+    assert!(s.min_log_dec.unwrap() < ross_ld(3000.0));
+    // a stable sweep (below the onset) has no warning
+    let below = rpm_grid(0.0, 30.0, 4);
+    let s = sweep_stability(&model, &below).unwrap();
+    assert!(s.warning.is_none() && s.unstable_ranges_rpm.is_empty());
 }

@@ -295,6 +295,14 @@ fn solve_columns(
     };
     let mut all = Vec::with_capacity(freqs.len());
     let mut warnings: Vec<Warning> = Vec::new();
+    // the response of an unstable rotor is a formal solution only: check the rotor speed (or
+    // every speed of a synchronous sweep)
+    let check = match sweep {
+        Sweep::Fixed { speed_rad_s } => {
+            super::unstable::check_sweep_stability(model, &asm, &[speed_rad_s])
+        }
+        Sweep::Synchronous => super::unstable::check_sweep_stability(model, &asm, freqs),
+    };
     for p in parts {
         let (v, ws) = p?;
         all.extend(v);
@@ -304,6 +312,7 @@ fn solve_columns(
             }
         }
     }
+    warnings.extend(check);
     Ok((all, warnings))
 }
 

@@ -11,4 +11,5 @@ pub mod solve;
 pub mod stability;
 pub mod statics;
 pub mod ucs;
+pub mod unstable;
 pub mod whirl;

@@ -610,6 +610,10 @@ pub fn unbalance_response(
             }
         }
     }
+    // the response of an unstable rotor is a formal solution only
+    if let Some(w) = super::unstable::check_sweep_stability(model, &asm, speeds) {
+        warnings.push(w);
+    }
     let node_results: Vec<NodeResponse> = nodes
         .iter()
         .enumerate()
