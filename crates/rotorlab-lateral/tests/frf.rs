@@ -293,3 +293,39 @@ fn singular_dynamic_stiffness_is_an_error() {
     let h = end_receptance(&stiff, 15, &[0.0]).unwrap()[0];
     assert!(rel(h, c64::new(want, 0.0)) < 1e-9, "{h} vs {want}");
 }
+
+/// QA issue 3: under the unit grammar of docs/conventions.md `/` divides by the next factor
+/// only, so the moment-input labels `m/N*m` and `rad/N*m` read m²/N and rad·m/N. A compound
+/// denominator (and numerator) is parenthesised: after the last `/` outside parentheses there
+/// is exactly one factor.
+#[test]
+fn frf_units_of_moment_inputs_are_unambiguous() {
+    let cases = [
+        (FrfKind::Receptance, false, false, "m/N"),
+        (FrfKind::Receptance, false, true, "m/(N*m)"),
+        (FrfKind::Receptance, true, false, "rad/N"),
+        (FrfKind::Receptance, true, true, "rad/(N*m)"),
+        (FrfKind::Mobility, false, true, "(m/s)/(N*m)"),
+        (FrfKind::Accelerance, true, true, "(rad/s^2)/(N*m)"),
+    ];
+    for (kind, out_rot, in_rot, want) in cases {
+        let u = kind.unit(out_rot, in_rot);
+        assert_eq!(u, want);
+        // the denominator is one factor: a symbol, or one parenthesised group
+        let mut depth = 0;
+        let mut last = None;
+        for (i, ch) in u.char_indices() {
+            match ch {
+                '(' => depth += 1,
+                ')' => depth -= 1,
+                '/' if depth == 0 => last = Some(i),
+                _ => {}
+            }
+        }
+        let den = &u[last.unwrap() + 1..];
+        assert!(
+            !den.contains('*') || (den.starts_with('(') && den.ends_with(')')),
+            "{u}"
+        );
+    }
+}

@@ -264,7 +264,11 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
             .iter()
             .map(|p| {
                 let name = format!("H_{}_{}", p.output.label(), p.input.label());
-                let unit = p.unit.replace(['(', ')'], "").replace('/', "_per_");
+                let unit = p
+                    .unit
+                    .replace(['(', ')'], "")
+                    .replace('/', "_per_")
+                    .replace('*', "_");
                 csv_cols(&name, &unit, &p.h)
             })
             .collect();

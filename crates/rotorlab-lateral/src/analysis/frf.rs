@@ -142,10 +142,14 @@ impl FrfKind {
         }
     }
 
-    /// SI unit of one entry from the input and output DOF kinds.
+    /// SI unit of one entry from the input and output DOF kinds: `m/N`, `rad/(N*m)`,
+    /// `(m/s)/N`, `(rad/s^2)/(N*m)`, … A compound numerator or denominator is in parentheses
+    /// (in the input unit grammar of docs/conventions.md `/` divides by the next factor only,
+    /// so `m/N*m` would read m²/N). This is an output label; the input grammar refuses
+    /// parentheses.
     pub fn unit(self, output_rotation: bool, input_rotation: bool) -> String {
         let out = if output_rotation { "rad" } else { "m" };
-        let inp = if input_rotation { "N*m" } else { "N" };
+        let inp = if input_rotation { "(N*m)" } else { "N" };
         match self {
             FrfKind::Receptance => format!("{out}/{inp}"),
             FrfKind::Mobility => format!("({out}/s)/{inp}"),
