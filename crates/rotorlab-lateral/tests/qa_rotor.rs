@@ -210,3 +210,46 @@ fn m2_unbalance_response_of_an_unstable_rotor_is_warned_about() {
     let s = sweep_stability(&model, &below).unwrap();
     assert!(s.warning.is_none() && s.unstable_ranges_rpm.is_empty());
 }
+
+/// QA issue 5: a whirl-frequency table evaluated outside its range warns `extrapolation` with
+/// the whirl frequency of a converged root, not of an intermediate iterate of the whirl
+/// iteration (it named 215.4978 Hz, where the roots are at 35.76, 217.00 and 317.54 Hz). The
+/// frequency in the message must be one of the roots that `modal` reports (4 decimals, as
+/// printed).
+#[test]
+fn extrapolation_warning_names_a_converged_root() {
+    let model = load_model(&repo("testdata/qa/jfreq_whirl_table.toml")).unwrap();
+    let r = modal(
+        &model,
+        3000.0 * PI / 30.0,
+        &ModalOptions {
+            n_modes: 4,
+            undamped: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let named: Vec<f64> = r
+        .warnings
+        .iter()
+        .filter(|w| w.code == "extrapolation")
+        .map(|w| {
+            let m = &w.message;
+            let i = m.find("whirl frequency ").expect(m) + "whirl frequency ".len();
+            m[i..].split(' ').next().unwrap().parse::<f64>().unwrap()
+        })
+        .collect();
+    assert!(!named.is_empty());
+    for f in named {
+        assert!(
+            r.modes
+                .iter()
+                .any(|m| (m.damped_frequency_hz - f).abs() < 1e-4),
+            "{f} Hz is not a root: {:?}",
+            r.modes
+                .iter()
+                .map(|m| m.damped_frequency_hz)
+                .collect::<Vec<_>>()
+        );
+    }
+}

@@ -61,25 +61,20 @@ impl WhirlIteration {
 /// Solutions at one whirl frequency: the candidate roots and the warnings of the matrices.
 type Solve<'a> = dyn FnMut(f64) -> Result<(Vec<EigenPair>, Vec<Warning>), LateralError> + 'a;
 
+/// Solutions at the whirl frequencies tried: (ω, roots, warnings of the coefficient
+/// evaluation at ω). The warnings are reported only for the frequencies roots converge to, so
+/// that e.g. an extrapolation warning names a root's frequency, not an intermediate iterate's.
 struct Cache {
-    entries: Vec<(f64, Vec<EigenPair>)>,
+    entries: Vec<(f64, Vec<EigenPair>, Vec<Warning>)>,
 }
 
 impl Cache {
-    fn get(
-        &mut self,
-        w: f64,
-        solve: &mut Solve,
-        warnings: &mut Vec<Warning>,
-    ) -> Result<usize, LateralError> {
-        if let Some(i) = self.entries.iter().position(|(x, _)| *x == w) {
+    fn get(&mut self, w: f64, solve: &mut Solve) -> Result<usize, LateralError> {
+        if let Some(i) = self.entries.iter().position(|(x, _, _)| *x == w) {
             return Ok(i);
         }
         let (pairs, ws) = solve(w)?;
-        for x in ws {
-            push_unique(warnings, x);
-        }
-        self.entries.push((w, pairs));
+        self.entries.push((w, pairs, ws));
         Ok(self.entries.len() - 1)
     }
 }
@@ -131,7 +126,7 @@ pub fn iterate_roots(
         let mut last = (0, 0);
         for it in 1..=WHIRL_MAX_ITERATIONS {
             iterations = it;
-            let e = cache.get(w, solve, &mut warnings)?;
+            let e = cache.get(w, solve)?;
             let cands = &cache.entries[e].1;
             let Some((i, m)) = best(cands, &v, &[]) else {
                 return Err(LateralError::invalid(
@@ -222,6 +217,9 @@ pub fn iterate_roots(
                     ),
                 ),
             );
+        }
+        for x in cache.entries[e].2.clone() {
+            push_unique(&mut warnings, x);
         }
         taken.push((e, i));
         out.push(cache.entries[e].1[i].clone());
