@@ -460,3 +460,39 @@ fn a_missing_file_is_reported_once() {
     assert!(err.contains("no-such-file.csv"), "{err}");
     assert_eq!(err.matches("os error 2").count(), 1, "{err}");
 }
+
+/// QA issue 5: `info` prints component names as written (bearing `NDE` was printed `'nde'`),
+/// and `--speed` without `--export` is refused like other flag dependencies
+/// (`stability --q-nodes` needs `--q-sweep`) instead of being ignored.
+#[test]
+fn info_keeps_names_and_refuses_speed_without_export() {
+    let model = repo("testdata/qa/m2_unstable_fan.toml");
+    let (code, out, _) = run(&["info", &model]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("bearing 'NDE' to ground") && out.contains("seal 'seal' to ground"),
+        "{out}"
+    );
+    let v = json(&["info", &model, "--json"]);
+    let comps: Vec<String> = v["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|n| n["components"].as_array().unwrap().clone())
+        .map(|c| c.as_str().unwrap().to_string())
+        .collect();
+    assert!(comps.iter().any(|c| c.contains("'DE'")), "{comps:?}");
+    let (code, _, err) = run(&["info", &model, "--speed", "1000rpm"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--export"), "{err}");
+    let f = tmp("info_speed_export.toml");
+    let (code, _, err) = run(&[
+        "info",
+        &model,
+        "--speed",
+        "1000rpm",
+        "--export",
+        f.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+}

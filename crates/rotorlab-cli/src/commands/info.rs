@@ -18,8 +18,8 @@ pub struct Args {
     /// model file for `rotorlab linear`
     #[arg(long, value_name = "FILE")]
     pub export: Option<std::path::PathBuf>,
-    /// Rotor speed for --export (default 0 rpm)
-    #[arg(long)]
+    /// Rotor speed for --export (default 0 rpm); only with --export
+    #[arg(long, requires = "export")]
     pub speed: Option<String>,
 }
 
@@ -75,7 +75,12 @@ fn components(m: &RotorModel, n: usize) -> Vec<String> {
             }
             CoefficientModel::Table(_) => "speed table",
         };
-        out.push(format!("{:?} '{}' {to}, {kind}", c.kind, c.name).to_lowercase());
+        // the kind in lower case, the name as written
+        out.push(format!(
+            "{} '{}' {to}, {kind}",
+            format!("{:?}", c.kind).to_lowercase(),
+            c.name
+        ));
     }
     out
 }
