@@ -253,3 +253,61 @@ fn extrapolation_warning_names_a_converged_root() {
         );
     }
 }
+
+/// QA issue 4: a lumped-mass shaft without rotary inertia but with gyroscopics has nutation
+/// roots of its massless rotations at 1.9–3.8 MHz. Their computed real parts (+0.1 … +7 1/s)
+/// are round-off: the rotor is passive (M, K symmetric positive semi-definite, C ≥ 0,
+/// gyroscopic matrix skew), so d/dt of its energy is −q̇ᵀCq̇ ≤ 0 and no root can grow. None
+/// may be `negatively_damped`; their round-off bound (‖P(λ)u‖‖u‖/|uᴴP′(λ)u|, ×10) is
+/// 6e4–1e9 1/s. The real instability of the QA fan m2 (σ = +3.06 1/s at 6000 rpm, bound
+/// 2.5e-8 1/s; ROSS log dec −0.029413) stays `negatively_damped`.
+#[test]
+fn round_off_real_parts_are_not_negative_damping() {
+    use rotorlab_core::eigen::Category;
+    let model = load_model(&repo("testdata/qa/lump_gyro_no_rotary_inertia.toml")).unwrap();
+    let r = modal(
+        &model,
+        8000.0 * PI / 30.0,
+        &ModalOptions {
+            n_modes: 60,
+            undamped: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(r.modes.len(), 60);
+    // the MHz roots are there, and their computed real parts are positive round-off
+    assert!(r.modes[59].damped_frequency_hz > 3e6);
+    assert!(r.modes.iter().any(|m| m.eigenvalue[0] > 0.0));
+    for m in &r.modes {
+        assert_ne!(
+            m.category,
+            Category::NegativelyDamped,
+            "mode {} at {:.1} Hz, sigma {:.3e}",
+            m.mode,
+            m.damped_frequency_hz,
+            m.eigenvalue[0]
+        );
+    }
+    let fan = load_model(&repo("testdata/qa/m2_unstable_fan.toml")).unwrap();
+    let r = modal(
+        &fan,
+        6000.0 * PI / 30.0,
+        &ModalOptions {
+            n_modes: 8,
+            undamped: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let ross = json("testdata/ross/qa_m2_log_dec.json")["speeds"][7]["min_log_dec"]
+        .as_f64()
+        .unwrap();
+    let unstable: Vec<_> = r
+        .modes
+        .iter()
+        .filter(|m| m.category == Category::NegativelyDamped)
+        .collect();
+    assert_eq!(unstable.len(), 1);
+    assert!(rel(unstable[0].log_dec.unwrap(), ross) < 1e-6);
+}

@@ -123,15 +123,38 @@ fn pair(z: c64) -> [f64; 2] {
 }
 
 /// Build the mode list (ascending damped frequency, with shapes, whirl and category) from roots.
+///
+/// `sigma_error` (same order as `pairs`, or empty) bounds the round-off error of each root's
+/// real part (1/s, see [`sigma_error_bound`]): a root with `0 < Re λ ≤ sigma_error` is
+/// `zero_damped`, not `negatively_damped`.
 pub fn build_modes(
     model: &RotorModel,
     pairs: &[EigenPair],
     scale: f64,
+    sigma_error: &[f64],
 ) -> (Vec<Mode>, Vec<Warning>) {
     let tol = Tolerances::default();
     let mut warnings = Vec::new();
+    // classify_all keeps the roots in order and only drops duplicate rigid-body roots: the
+    // bound of each kept root is found by walking the input alongside
     let classified = classify_all(pairs.to_vec(), scale, &tol);
-    let (pairs, categories): (Vec<EigenPair>, Vec<Category>) = classified.into_iter().unzip();
+    let mut next = 0;
+    let (pairs, categories): (Vec<EigenPair>, Vec<Category>) = classified
+        .into_iter()
+        .map(|(p, c)| {
+            while next < pairs.len() && pairs[next].lambda != p.lambda {
+                next += 1;
+            }
+            let err = sigma_error.get(next).copied().unwrap_or(0.0);
+            next += 1;
+            let c = if c == Category::NegativelyDamped && p.lambda.re <= err {
+                Category::ZeroDamped
+            } else {
+                c
+            };
+            (p, c)
+        })
+        .unzip();
     let pairs = pairs.as_slice();
     let mut order: Vec<usize> = (0..pairs.len()).collect();
     order.sort_by(|&a, &b| {
@@ -190,6 +213,38 @@ pub fn build_modes(
         });
     }
     (modes, warnings)
+}
+
+/// Safety factor on the first-order round-off estimate of [`sigma_error_bound`].
+pub const SIGMA_ERROR_FACTOR: f64 = 10.0;
+
+/// A bound on the floating-point error of a computed root λ with right eigenvector u of
+/// `P(λ) = λ²M + λD + K` (1/s): `SIGMA_ERROR_FACTOR · ‖P(λ)u‖·‖u‖ / |uᴴP′(λ)u|`, with
+/// `P′(λ) = 2λM + D`. This is Tisseur's first-order bound κ(λ)·η(λ,u)·|λ| (backward error
+/// times condition number) with the right eigenvector standing in for the left one, which it
+/// equals for an undamped gyroscopic system (M, K symmetric, D skew: `P(iω)ᴴ = P(iω)`), the
+/// case where a root's real part is pure round-off. It is the size of the one-sided Newton
+/// correction of λ, so a real part below it is not resolved by the solver.
+pub fn sigma_error_bound(asm: &Assembly, m: &[f64], d: &[f64], k: &[f64], p: &EigenPair) -> f64 {
+    let n = asm.ndof;
+    if p.vector.len() < n {
+        return 0.0;
+    }
+    let lam = p.lambda;
+    let u = &p.vector[..n];
+    let mut r = vec![c64::new(0.0, 0.0); n];
+    let mut q = vec![c64::new(0.0, 0.0); n];
+    for (i, j, s) in asm.pattern.entries() {
+        r[i] += (lam * lam * m[s] + lam * d[s] + k[s]) * u[j];
+        q[i] += (lam * (2.0 * m[s]) + d[s]) * u[j];
+    }
+    let nr: f64 = r.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    let nu: f64 = u.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    let uq: c64 = u.iter().zip(&q).map(|(a, b)| a.conj() * b).sum();
+    if uq.norm() == 0.0 {
+        return f64::INFINITY;
+    }
+    SIGMA_ERROR_FACTOR * nr * nu / uq.norm()
 }
 
 /// Node shapes of an eigenvector, normalised, and the mode's whirl.
@@ -349,7 +404,20 @@ pub fn modal_with(
         ));
     }
     let scale = root_scale(asm, &sm, &roots.pairs);
-    let (mut modes, w) = build_modes(model, &roots.pairs, scale);
+    // round-off bound of the real part of every growing root (the matrices at the root's own
+    // whirl frequency when the supports are frequency-dependent)
+    let mut sigma_error = vec![0.0; roots.pairs.len()];
+    for (e, p) in sigma_error.iter_mut().zip(&roots.pairs) {
+        if p.lambda.re > 0.0 {
+            *e = if fd {
+                let smw = asm.at_whirl(model, speed, p.lambda.im.abs())?;
+                sigma_error_bound(asm, &smw.m, &smw.d, &smw.k, p)
+            } else {
+                sigma_error_bound(asm, &sm.m, &sm.d, &sm.k, p)
+            };
+        }
+    }
+    let (mut modes, w) = build_modes(model, &roots.pairs, scale, &sigma_error);
     modes.truncate(opts.n_modes);
     warnings.extend(w);
     let (undamped, divergence) = if opts.undamped {
