@@ -142,10 +142,14 @@ impl FrfKind {
         }
     }
 
-    /// SI unit of one entry from the input and output DOF kinds.
+    /// SI unit of one entry from the input and output DOF kinds: `m/N`, `rad/(N*m)`,
+    /// `(m/s)/N`, `(rad/s^2)/(N*m)`, … A compound numerator or denominator is in parentheses
+    /// (in the input unit grammar of docs/conventions.md `/` divides by the next factor only,
+    /// so `m/N*m` would read m²/N). This is an output label; the input grammar refuses
+    /// parentheses.
     pub fn unit(self, output_rotation: bool, input_rotation: bool) -> String {
         let out = if output_rotation { "rad" } else { "m" };
-        let inp = if input_rotation { "N*m" } else { "N" };
+        let inp = if input_rotation { "(N*m)" } else { "N" };
         match self {
             FrfKind::Receptance => format!("{out}/{inp}"),
             FrfKind::Mobility => format!("({out}/s)/{inp}"),
@@ -295,6 +299,14 @@ fn solve_columns(
     };
     let mut all = Vec::with_capacity(freqs.len());
     let mut warnings: Vec<Warning> = Vec::new();
+    // the response of an unstable rotor is a formal solution only: check the rotor speed (or
+    // every speed of a synchronous sweep)
+    let check = match sweep {
+        Sweep::Fixed { speed_rad_s } => {
+            super::unstable::check_sweep_stability(model, &asm, &[speed_rad_s])
+        }
+        Sweep::Synchronous => super::unstable::check_sweep_stability(model, &asm, freqs),
+    };
     for p in parts {
         let (v, ws) = p?;
         all.extend(v);
@@ -304,6 +316,7 @@ fn solve_columns(
             }
         }
     }
+    warnings.extend(check);
     Ok((all, warnings))
 }
 
