@@ -92,6 +92,8 @@ pub fn sensor_response(
         nodes: Some(nodes.clone()),
         amplitude: Amplitude::ZeroPeak,
         parallel: true,
+        // influence coefficients: one response per plane, no stability verdict wanted
+        skip_stability_check: true,
     };
     let r = unbalance_response(model, &sorted, &opts)?;
     let ns = speeds.len();

@@ -125,12 +125,25 @@ fn main() {
         };
         let speeds1000: Vec<f64> = (0..1000).map(|i| 1000.0 * i as f64 / 999.0).collect();
         if run("unbalance") {
+            // the response alone (the target), then as the CLI runs it, with the
+            // stability check at the sweep speeds (analysis::unstable)
+            let bare = UnbalanceOptions {
+                skip_stability_check: true,
+                ..uopts.clone()
+            };
             let (t_unb, _) = time(5, || {
-                unbalance_response(&model, &speeds1000, &uopts).expect("unbalance")
+                unbalance_response(&model, &speeds1000, &bare).expect("unbalance")
             });
             println!(
                 "      unbalance response, 4 probes, 1000 speeds: {:>8.1} ms",
                 t_unb.as_secs_f64() * 1e3
+            );
+            let (t_chk, _) = time(3, || {
+                unbalance_response(&model, &speeds1000, &uopts).expect("unbalance")
+            });
+            println!(
+                "        … with the stability check (unstable_at_speed): {:>8.1} ms",
+                t_chk.as_secs_f64() * 1e3
             );
         }
         // FRF: 2 input columns, 4 outputs, 1000 frequencies at 500 rad/s

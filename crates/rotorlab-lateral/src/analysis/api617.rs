@@ -652,6 +652,9 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
             nodes: Some(report_nodes.clone()),
             amplitude: Amplitude::PeakPeak,
             parallel: true,
+            // Level I and the modes' log decrements assess stability; the refinement below
+            // calls the response at single speeds many times (0.30 s → 1.53 s with the check)
+            skip_stability_check: true,
             ..Default::default()
         };
         let r = unbalance_response(model, &all, &uopts)?;

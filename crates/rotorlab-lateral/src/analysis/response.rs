@@ -131,6 +131,11 @@ pub struct UnbalanceOptions {
     pub amplitude: Amplitude,
     /// solve speeds in parallel
     pub parallel: bool,
+    /// leave out the check of the rotor's stability at the sweep speeds (the warning
+    /// `unstable_at_speed`, [`super::unstable`]; one modal solution per checked speed): for
+    /// callers that assess stability themselves (API 617) or call at single speeds many times
+    /// (peak refinement, influence coefficients)
+    pub skip_stability_check: bool,
 }
 
 /// Response of one node over the speeds.
@@ -611,7 +616,9 @@ pub fn unbalance_response(
         }
     }
     // the response of an unstable rotor is a formal solution only
-    if let Some(w) = super::unstable::check_sweep_stability(model, &asm, speeds) {
+    if !opts.skip_stability_check
+        && let Some(w) = super::unstable::check_sweep_stability(model, &asm, speeds)
+    {
         warnings.push(w);
     }
     let node_results: Vec<NodeResponse> = nodes
