@@ -334,47 +334,44 @@ pub fn integrate(a: IntegrateArgs, ctx: &Context) -> Result<(), Failure> {
     }
     let m = sig.meta.unit.kind.integrations_to(to.kind).unwrap_or(0);
     let mut warnings = Vec::new();
-    let (out_overall, interval, whole) = if m < 0 {
-        // differentiation: the ends ring (convert::DIFFERENTIATION_EDGE)
-        match convert::differentiated_range(y.len()) {
-            Some((i0, i1)) => (
-                overall(&y.samples[i0..i1]),
-                Some([y.time(i0), y.time(i1 - 1)]),
-                Some(overall(&y.samples)),
-            ),
-            None => {
-                warnings.push(rotorlab_core::Warning::new(
-                    "differentiation_edges",
-                    format!(
-                        "the record ({} samples) is shorter than 4 × {} samples: the output levels include the ringing at its ends",
-                        y.len(),
-                        convert::DIFFERENTIATION_EDGE
-                    ),
-                ));
-                (overall(&y.samples), None, None)
-            }
+    // the part of the output clear of edge effects: the ringing of a differentiation
+    // (convert::DIFFERENTIATION_EDGE) or the settling of the integration high-pass; the
+    // warning when the record is too short for one
+    let (range, too_short) = match m.cmp(&0) {
+        std::cmp::Ordering::Less => (
+            convert::differentiated_range(y.len()),
+            Some(rotorlab_core::Warning::new(
+                "differentiation_edges",
+                format!(
+                    "the record ({} samples) is shorter than 4 × {} samples: the output levels include the ringing at its ends",
+                    y.len(),
+                    convert::DIFFERENTIATION_EDGE
+                ),
+            )),
+        ),
+        std::cmp::Ordering::Greater => (
+            convert::settled_range(y.len(), y.fs_hz, hp),
+            Some(rotorlab_core::Warning::new(
+                "integration_settling",
+                format!(
+                    "the record ({:.3} s) is shorter than three settling times of the {hp} Hz high-pass (3 × {:.3} s): the output levels include the edge transients; raise --highpass or use a longer record",
+                    y.len() as f64 / y.fs_hz,
+                    convert::settling_time_s(hp)
+                ),
+            )),
+        ),
+        std::cmp::Ordering::Equal => (None, None),
+    };
+    let (out_overall, interval, whole) = match range {
+        Some((i0, i1)) => (
+            overall(&y.samples[i0..i1]),
+            Some([y.time(i0), y.time(i1 - 1)]),
+            Some(overall(&y.samples)),
+        ),
+        None => {
+            warnings.extend(too_short);
+            (overall(&y.samples), None, None)
         }
-    } else if m > 0 {
-        match convert::settled_range(y.len(), y.fs_hz, hp) {
-            Some((i0, i1)) => (
-                overall(&y.samples[i0..i1]),
-                Some([y.time(i0), y.time(i1 - 1)]),
-                Some(overall(&y.samples)),
-            ),
-            None => {
-                warnings.push(rotorlab_core::Warning::new(
-                    "integration_settling",
-                    format!(
-                        "the record ({:.3} s) is shorter than three settling times of the {hp} Hz high-pass (3 × {:.3} s): the output levels include the edge transients; raise --highpass or use a longer record",
-                        y.len() as f64 / y.fs_hz,
-                        convert::settling_time_s(hp)
-                    ),
-                ));
-                (overall(&y.samples), None, None)
-            }
-        }
-    } else {
-        (overall(&y.samples), None, None)
     };
     let out = ProcessOut {
         file: path.display().to_string(),
