@@ -82,9 +82,9 @@ pub struct PlaneFile {
     /// number of equally spaced holes (weight positions)
     pub holes: Option<usize>,
     /// angle of the first hole (default 0 deg)
-    pub first_hole: Option<String>,
+    pub first_hole: Option<Value>,
     /// explicit allowed positions (angles)
-    pub positions: Option<Vec<String>>,
+    pub positions: Option<Vec<Value>>,
     /// largest correction allowed in this plane (mass at the radius, or unbalance)
     pub max_weight: Option<String>,
     /// smallest weight increment available (mass or unbalance)
@@ -109,7 +109,7 @@ pub struct SensorFile {
     /// node of the rotor model where the sensor reads
     pub node: Option<usize>,
     /// direction of the sensor, from +x towards +y (model-based use)
-    pub angle: Option<String>,
+    pub angle: Option<Value>,
 }
 
 /// A weight: `{ name = "T1", plane = "P1", weight = "10 g@0" }`.
@@ -260,7 +260,7 @@ pub struct ResidualCheckFile {
     /// trial weight: mass at the plane radius, or unbalance
     pub trial: String,
     /// trial positions (default: equally spaced, one per reading, from 0)
-    pub positions: Option<Vec<String>>,
+    pub positions: Option<Vec<Value>>,
     /// amplitudes read at each position (any one unit)
     pub readings: Vec<f64>,
     /// allowed residual unbalance (default: API 4W/N of the plane's journal load)
@@ -832,7 +832,7 @@ pub fn validate(jf: &JobFile, base: Option<&Path>) -> Result<Job> {
                     ));
                 }
                 let a0 = match &p.first_hole {
-                    Some(s) => parse_angle_deg(&f("first_hole"), s)?,
+                    Some(s) => parse_angle_deg(&f("first_hole"), &s.to_string())?,
                     None => 0.0,
                 };
                 Some((0..*n).map(|k| a0 + 360.0 * k as f64 / *n as f64).collect())
@@ -840,7 +840,9 @@ pub fn validate(jf: &JobFile, base: Option<&Path>) -> Result<Job> {
             (None, Some(l)) => Some(
                 l.iter()
                     .enumerate()
-                    .map(|(k, s)| parse_angle_deg(&format!("planes[{j}].positions[{k}]"), s))
+                    .map(|(k, s)| {
+                        parse_angle_deg(&format!("planes[{j}].positions[{k}]"), &s.to_string())
+                    })
                     .collect::<Result<Vec<_>>>()?,
             ),
             (None, None) => None,
@@ -925,7 +927,7 @@ pub fn validate(jf: &JobFile, base: Option<&Path>) -> Result<Job> {
         let angle_rad = x
             .angle
             .as_ref()
-            .map(|a| parse_angle_deg(&f("angle"), a).map(f64::to_radians))
+            .map(|a| parse_angle_deg(&f("angle"), &a.to_string()).map(f64::to_radians))
             .transpose()?;
         sensors.push(Sensor {
             name: x.name.clone(),
@@ -1339,7 +1341,10 @@ pub fn validate(jf: &JobFile, base: Option<&Path>) -> Result<Job> {
                 l.iter()
                     .enumerate()
                     .map(|(i, s)| {
-                        parse_angle_deg(&format!("residual_checks[{k}].positions[{i}]"), s)
+                        parse_angle_deg(
+                            &format!("residual_checks[{k}].positions[{i}]"),
+                            &s.to_string(),
+                        )
                     })
                     .collect::<Result<Vec<_>>>()?
             }

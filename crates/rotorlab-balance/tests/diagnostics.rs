@@ -458,3 +458,26 @@ fn bare_speed_names_its_field() {
         assert_eq!(m.matches(field).count(), 1, "{m}");
     }
 }
+
+/// Angles written as bare TOML numbers (`first_hole = 22.5`, `positions = [0, 90.5]`) are
+/// degrees, as the same text in quotes is ("22.5", documented); they gave TOML's "invalid
+/// type: float, expected a string". The hole positions equal those of the quoted form.
+#[test]
+fn bare_angles_are_degrees() {
+    let job = |planes: &str| {
+        parse_job(
+            &format!("[machine]\nspeed = \"3000 rpm\"\n{planes}[[sensors]]\nname = \"S\"\nunits = \"um pp\"\n[[runs]]\nname = \"as found\"\nreadings = {{ S = \"40@120\" }}\n"),
+            None,
+        )
+        .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let a = job("[[planes]]\nname = \"P\"\nradius = \"100 mm\"\nholes = 8\nfirst_hole = 22.5\n");
+    let b = job(
+        "[[planes]]\nname = \"P\"\nradius = \"100 mm\"\nholes = 8\nfirst_hole = \"22.5 deg\"\n",
+    );
+    assert_eq!(a.planes[0].positions_deg, b.planes[0].positions_deg);
+    assert_eq!(a.planes[0].positions_deg.as_ref().unwrap()[1], 67.5);
+    let c =
+        job("[[planes]]\nname = \"P\"\nradius = \"100 mm\"\npositions = [0, 90.5, \"180 deg\"]\n");
+    assert_eq!(c.planes[0].positions_deg, Some(vec![0.0, 90.5, 180.0]));
+}
