@@ -645,13 +645,7 @@ pub fn campbell(
         );
         let (w, residual, pair, converged, degen) = match c {
             Crossing::Lost { speed, mac } => {
-                return Ok(Err(Warning::new(
-                    "critical_speed_rejected",
-                    format!(
-                        "{head}: no root at {:.1} rpm continues the tracked line (MAC {mac:.2}); refine the speed grid",
-                        rad_s_to_rpm(speed)
-                    ),
-                )));
+                return Ok(Err(lost_line("critical_speed_rejected", &head, speed, mac)));
             }
             Crossing::Found {
                 speed,
@@ -781,13 +775,7 @@ pub fn campbell(
         let (w, residual, pair, converged) =
             match crossing(l, s, t, f0, f1, &|p: &EigenPair, _| p.lambda.re)? {
                 Crossing::Lost { speed, mac } => {
-                    return Ok(Err(Warning::new(
-                        "threshold_rejected",
-                        format!(
-                            "{head}: no root at {:.1} rpm continues the tracked line (MAC {mac:.2}); refine the speed grid",
-                            rad_s_to_rpm(speed)
-                        ),
-                    )));
+                    return Ok(Err(lost_line("threshold_rejected", &head, speed, mac)));
                 }
                 Crossing::Found {
                     speed,
@@ -861,4 +849,16 @@ pub fn campbell(
         whirl_iteration,
         warnings,
     })
+}
+
+/// The warning of a crossing search that lost its tracked line at `speed` (rad/s): no root
+/// there continues it (best MAC `mac`); `head` names the mode and the bracket.
+fn lost_line(code: &str, head: &str, speed: f64, mac: f64) -> Warning {
+    Warning::new(
+        code,
+        format!(
+            "{head}: no root at {:.1} rpm continues the tracked line (MAC {mac:.2}); refine the speed grid",
+            rad_s_to_rpm(speed)
+        ),
+    )
 }
