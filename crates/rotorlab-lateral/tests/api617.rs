@@ -5,7 +5,7 @@
 //! with the closed forms of that system.
 
 use faer::c64;
-use rotorlab_lateral::analysis::api617::{Api617Options, api617};
+use rotorlab_lateral::analysis::api617::{Api617Options, PeakCurve, api617};
 use rotorlab_lateral::native::parse;
 use rotorlab_standards::api617 as api;
 use std::f64::consts::PI;
@@ -385,4 +385,162 @@ k = "{KB} N/m"
     .unwrap_err()
     .to_string();
     assert!(e.contains("without mass") && e.contains("dense"), "{e}");
+}
+
+/// The massless-shaft Jeffcott rotor on anisotropic bearings (`kxx`, `kyy` N/m each), an
+/// isotropic damper `c` at the disk, and optionally a disk with polar and transverse inertia
+/// at `z_disk` with gyroscopics (then the split criticals whirl backward and forward).
+fn anisotropic(
+    kxx: f64,
+    kyy: f64,
+    c: f64,
+    gyro: Option<(f64, f64, f64)>,
+) -> rotorlab_lateral::RotorModel {
+    let (flags, disk) = match gyro {
+        None => (
+            "rotary_inertia = false\ngyroscopic = false",
+            "z = \"0.4 m\"".to_string(),
+        ),
+        Some((z, ip, it)) => (
+            "rotary_inertia = true\ngyroscopic = true",
+            format!("z = \"{z} m\"\nip = \"{ip} kg*m^2\"\nit = \"{it} kg*m^2\""),
+        ),
+    };
+    let text = format!(
+        r#"
+name = "anisotropic jeffcott"
+[elements]
+beam = "euler-bernoulli"
+{flags}
+[[materials]]
+name = "light"
+E = "{E} Pa"
+nu = 0.3
+density = "0 kg/m^3"
+[[shaft]]
+length = "{L} m"
+od = "20 mm"
+material = "light"
+elements = 8
+[[disks]]
+name = "impeller"
+{disk}
+mass = "{M} kg"
+[[bearings]]
+name = "left"
+z = "0 m"
+kxx = "{kxx} N/m"
+kyy = "{kyy} N/m"
+[[bearings]]
+name = "right"
+z = "{L} m"
+kxx = "{kxx} N/m"
+kyy = "{kyy} N/m"
+[[bearings]]
+name = "damper"
+z = "0.4 m"
+c = "{c} N*s/m"
+[design]
+min_speed = "600 rpm"
+max_continuous_speed = "1000 rpm"
+"#
+    );
+    parse(&text, "aniso.toml").unwrap()
+}
+
+/// A split critical whose direction is stiff at the bearings (kyy = 1e4 × kxx): at the
+/// bearings the y orbit is 1e-4 of the x one, so the orbit major axis never peaks near the y
+/// critical and the case used to read "peak not resolved". Its AF now comes from the y probe
+/// (`peak_curve` = y) and equals the closed-form half-power AF of the y 1-DOF system
+/// (k_y = 1/(1/k_s + 0.5/k_yy), same m and c) to 1e-6 (the refinement's tolerance); the x case
+/// keeps the major axis and equals the x closed form to 1e-6 (the y part of its major axis is
+/// (1e-4)² relative).
+#[test]
+fn split_critical_hidden_in_the_major_axis_uses_its_probe() {
+    let (ks, _) = stiffness();
+    let (kxx, kyy, c) = (1e5, 1e9, 20.0);
+    let keff = |kb: f64| 1.0 / (1.0 / ks + 0.5 / kb);
+    let m = anisotropic(kxx, kyy, c, None);
+    let r = api617(&m, &Api617Options::from_model(&m).unwrap()).unwrap();
+    assert_eq!(r.cases.len(), 2, "{:?}", r.warnings);
+    assert!(r.cases.iter().all(|c| c.peak_resolved), "{:?}", r.warnings);
+    assert!(r.backward_not_excited_rpm.is_empty());
+    for (case, kb, curve) in [
+        (&r.cases[0], kxx, PeakCurve::MajorAxis),
+        (&r.cases[1], kyy, PeakCurve::Y),
+    ] {
+        let k = keff(kb);
+        let zeta = c / (2.0 * (k * M).sqrt());
+        let h = closed_form_half_power(zeta, (k / M).sqrt());
+        let af = case.amplification_factor.unwrap();
+        println!(
+            "case {}: {:?}, AF {af:.6} vs closed form {:.6}",
+            case.case, case.peak_curve, h.af
+        );
+        assert_eq!(case.peak_curve, Some(curve));
+        assert!(rel(af, h.af) < 1e-6, "AF {af} vs {}", h.af);
+        assert!(rel(case.peak_speed_rpm.unwrap(), h.peak_speed) < 1e-6);
+    }
+}
+
+/// Backward criticals: with gyroscopics the split criticals of anisotropic bearings whirl
+/// backward (lower) and forward (upper), and the unbalance excites both (the orbits are
+/// elliptical). The backward one used to be left out of the cases. Each case's AF is compared
+/// with 1/(2ζ) of its mode at the critical (ζ from the Campbell log decrement): for an isolated
+/// lightly damped mode the half-power AF equals it to O(ζ) plus the other mode's background,
+/// 3 % here (ζ ≈ 0.009, the modes 12 % apart). On isotropic bearings a backward mode takes no
+/// work from a forward-synchronous force (theory: its response is zero), so the backward
+/// critical makes no case and is listed in `backward_not_excited_rpm`.
+#[test]
+fn excited_backward_critical_is_a_case() {
+    let gyro = Some((0.3, 0.3, 0.15));
+    let m = anisotropic(2e5, 6e5, 20.0, gyro);
+    let opts = Api617Options::from_model(&m).unwrap();
+    let r = api617(&m, &opts).unwrap();
+    let cb = rotorlab_lateral::analysis::campbell::campbell(
+        &m,
+        &(0..=60).map(|i| i as f64 * 5.0).collect::<Vec<_>>(),
+        &rotorlab_lateral::analysis::campbell::CampbellOptions {
+            n_modes: 8,
+            orders: vec![1.0],
+            method: opts.method,
+            parallel: false,
+            progress: None,
+        },
+    )
+    .unwrap();
+    use rotorlab_lateral::analysis::whirl::Whirl;
+    let whirls: Vec<Option<Whirl>> = r.cases.iter().map(|c| c.whirl).collect();
+    assert!(
+        whirls.contains(&Some(Whirl::Backward)),
+        "{whirls:?} {:?}",
+        r.warnings
+    );
+    assert!(whirls.contains(&Some(Whirl::Forward)), "{whirls:?}");
+    for case in r.cases.iter().filter(|c| c.critical_speed_rpm < 1500.0) {
+        let crit = cb
+            .critical_speeds
+            .iter()
+            .find(|x| rel(x.speed_rpm, case.critical_speed_rpm) < 1e-9)
+            .expect("the case's critical is a Campbell critical");
+        let d = crit.log_dec.unwrap();
+        let zeta = d / (4.0 * PI * PI + d * d).sqrt();
+        let af = case.amplification_factor.unwrap();
+        println!(
+            "{:?} critical {:.1} rpm: AF {af:.3} vs 1/(2 zeta) {:.3}",
+            case.whirl,
+            case.critical_speed_rpm,
+            0.5 / zeta
+        );
+        assert!(rel(af, 0.5 / zeta) < 0.03, "{af} vs {}", 0.5 / zeta);
+    }
+    // isotropic bearings: the backward critical is not excited
+    let m = anisotropic(4e5, 4e5, 20.0, gyro);
+    let r = api617(&m, &Api617Options::from_model(&m).unwrap()).unwrap();
+    assert!(
+        r.cases.iter().all(|c| c.whirl != Some(Whirl::Backward)),
+        "{:?}",
+        r.cases.iter().map(|c| c.whirl).collect::<Vec<_>>()
+    );
+    assert!(!r.backward_not_excited_rpm.is_empty(), "{:?}", r.warnings);
 }

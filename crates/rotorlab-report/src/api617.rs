@@ -224,15 +224,16 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
     } else {
         let _ = writeln!(
             s,
-            "| case | critical (rpm) | shape | peak (rpm) | peak (µm) | AF | SM required (%) | SM actual (%) | margin | A1 (µm) | A1 ≤ A_vl | S_cc |"
+            "| case | critical (rpm) | whirl | shape | peak (rpm) | peak (µm) | AF | SM required (%) | SM actual (%) | margin | A1 (µm) | A1 ≤ A_vl | S_cc |"
         );
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
         for c in &r.cases {
             let _ = writeln!(
                 s,
-                "| {} | {:.0} | {} | {} | {} | {} | {} | {} | {} | {:.3} | {} | {:.2} |",
+                "| {} | {:.0} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} | {} | {:.2} |",
                 c.case,
                 c.critical_speed_rpm,
+                c.whirl.map_or("straight line", |w| w.as_str()),
                 c.shape,
                 opt(c.peak_speed_rpm, 0),
                 opt(c.peak_um, 3),
@@ -245,8 +246,29 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
                 c.scale_factor
             );
         }
+        if !r.backward_not_excited_rpm.is_empty() {
+            let v: Vec<String> = r
+                .backward_not_excited_rpm
+                .iter()
+                .map(|n| format!("{n:.0}"))
+                .collect();
+            let _ = writeln!(
+                s,
+                "\nBackward critical speeds without a response peak of their own (not excited by the unbalance, no case): {} rpm.",
+                v.join(", ")
+            );
+        }
         for c in &r.cases {
             let _ = writeln!(s, "\n### Case {}\n", c.case);
+            if let (Some(curve), Some(node)) = (c.peak_curve, c.probe_node)
+                && curve != rotorlab_lateral::analysis::api617::PeakCurve::MajorAxis
+            {
+                let _ = writeln!(
+                    s,
+                    "AF from the {} probe at node {node}: no bearing's orbit major axis peaks near this critical.\n",
+                    curve.as_str()
+                );
+            }
             let _ = writeln!(
                 s,
                 "| unbalance node | z (m) | W (kg) | basis | U applied (g·mm) | angle (deg) |\n|---|---|---|---|---|---|"

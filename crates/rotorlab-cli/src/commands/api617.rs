@@ -4,7 +4,8 @@ use crate::Failure;
 use crate::output::{self, Context, opt};
 use anyhow::{Context as _, anyhow};
 use rotorlab_core::units::{self, Quantity};
-use rotorlab_lateral::analysis::api617::{Api617Options, Api617Result, api617};
+use rotorlab_lateral::analysis::api617::{Api617Options, Api617Result, PeakCurve, api617};
+use rotorlab_lateral::analysis::whirl::Whirl;
 use rotorlab_lateral::model::Machine;
 use std::path::PathBuf;
 
@@ -38,7 +39,7 @@ pub struct Args {
     /// Response speeds (default: 0 to 125 % of trip speed, 401 points)
     #[arg(long)]
     pub speeds: Option<String>,
-    /// Number of forward critical speeds checked, lowest first
+    /// Number of forward critical speeds checked, lowest first (and as many excited backward ones)
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Print one JSON object instead of the report tables
@@ -91,9 +92,10 @@ fn print_report(r: &Api617Result) {
     println!();
     println!("unbalance response (2 x U, U = 6350 W/N g*mm, at the mode's antinodes):");
     println!(
-        "{:>4}  {:>10}  {:>11}  {:>10}  {:>9}  {:>7}  {:>8}  {:>9}  {:>6}  {:>8}  {:>6}  {:>6}",
+        "{:>4}  {:>10}  {:>5}  {:>11}  {:>10}  {:>9}  {:>7}  {:>8}  {:>9}  {:>6}  {:>8}  {:>6}  {:>6}",
         "case",
         "crit rpm",
+        "whirl",
         "shape",
         "peak rpm",
         "peak um",
@@ -107,9 +109,10 @@ fn print_report(r: &Api617Result) {
     );
     for c in &r.cases {
         println!(
-            "{:>4}  {:>10.0}  {:>11}  {:>10}  {:>9}  {:>7}  {:>8}  {:>9}  {:>6}  {:>8.3}  {:>6.2}  {:>6}",
+            "{:>4}  {:>10.0}  {:>5}  {:>11}  {:>10}  {:>9}  {:>7}  {:>8}  {:>9}  {:>6}  {:>8.3}  {:>6.2}  {:>6}",
             c.case,
             c.critical_speed_rpm,
+            whirl_short(c.whirl),
             c.shape,
             opt(c.peak_speed_rpm, 0),
             opt(c.peak_um, 3),
@@ -134,6 +137,14 @@ fn print_report(r: &Api617Result) {
             })
             .collect();
         println!("case {}: {}", c.case, u.join("; "));
+        if let (Some(curve), Some(node)) = (c.peak_curve, c.probe_node)
+            && curve != PeakCurve::MajorAxis
+        {
+            println!(
+                "  AF from the {} probe at node {node}: no bearing's orbit major axis peaks near this critical",
+                curve.as_str()
+            );
+        }
         for x in &c.clearances {
             println!(
                 "  clearance {:<24} z = {:.3} m: Scc x major {:>8.2} um at {:>6.0} rpm vs 75 % of {:.0} um = {:>7.1} um  {}",
@@ -146,6 +157,17 @@ fn print_report(r: &Api617Result) {
                 yes(x.pass)
             );
         }
+    }
+    if !r.backward_not_excited_rpm.is_empty() {
+        let v: Vec<String> = r
+            .backward_not_excited_rpm
+            .iter()
+            .map(|n| format!("{n:.0}"))
+            .collect();
+        println!(
+            "backward critical speeds without a response peak of their own (not excited by the unbalance, no case): {} rpm",
+            v.join(", ")
+        );
     }
     if let Some(l) = &r.level1 {
         println!();
@@ -315,4 +337,14 @@ fn write_plots(
         written.push(("Level I: critical speed ratio".to_string(), p));
     }
     Ok(written)
+}
+
+/// Whirl of a case's critical in the table: fwd, bwd, mix or - (straight-line orbit).
+fn whirl_short(w: Option<Whirl>) -> &'static str {
+    match w {
+        Some(Whirl::Forward) => "fwd",
+        Some(Whirl::Backward) => "bwd",
+        Some(Whirl::Mixed) => "mix",
+        None => "-",
+    }
 }

@@ -129,8 +129,15 @@ pub struct ClearanceCheck {
 pub struct ApiCase {
     /// case number (1-based, ascending critical speed)
     pub case: usize,
-    /// forward critical speed from the Campbell analysis, rpm
+    /// critical speed from the Campbell analysis, rpm: a forward (or mixed / straight-line)
+    /// one, or a backward one whose mode the unbalance excites (a response peak of its own)
     pub critical_speed_rpm: f64,
+    /// whirl of the critical's mode (`null`: straight-line orbit, e.g. a split critical on
+    /// anisotropic supports without gyroscopics)
+    pub whirl: Option<Whirl>,
+    /// the bearing reading whose peak gives the amplification factor: the orbit major axis, or
+    /// the x or y probe when no bearing's major axis peaks near this critical (`null`: no peak)
+    pub peak_curve: Option<PeakCurve>,
     /// mode shape at the critical: "translatory" (one antinode sign) or "conical" (two lobes
     /// of opposite sign)
     pub shape: String,
@@ -170,6 +177,39 @@ pub struct ApiCase {
     pub speeds_rpm: Vec<f64>,
     /// orbit major axis at each bearing node per speed, µm pk-pk: `(node, values)`
     pub probe_major_um: Vec<(usize, Vec<f64>)>,
+}
+
+/// A bearing reading the amplification factor is taken from (µm pk-pk).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PeakCurve {
+    /// the orbit major axis (the most any probe pair sees)
+    MajorAxis,
+    /// the x (horizontal) probe
+    X,
+    /// the y (vertical) probe
+    Y,
+}
+
+impl PeakCurve {
+    /// The reading at speed index `k` of a node's response, µm pk-pk.
+    fn reading(self, n: &super::response::NodeResponse, k: usize) -> f64 {
+        let abs = |v: [f64; 2]| c64::new(v[0], v[1]).norm();
+        2e6 * match self {
+            PeakCurve::MajorAxis => n.major_m[k],
+            PeakCurve::X => abs(n.x[k]),
+            PeakCurve::Y => abs(n.y[k]),
+        }
+    }
+
+    /// name as in the JSON
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PeakCurve::MajorAxis => "major_axis",
+            PeakCurve::X => "x",
+            PeakCurve::Y => "y",
+        }
+    }
 }
 
 /// A journal's static load.
@@ -255,6 +295,9 @@ pub struct Api617Result {
     pub avl_um: f64,
     /// unbalance cases
     pub cases: Vec<ApiCase>,
+    /// backward critical speeds (rpm) below 125 % of trip whose mode the unbalance does not
+    /// excite (no response peak of their own at any bearing): no case
+    pub backward_not_excited_rpm: Vec<f64>,
     /// Level I screen (when the model has [[design.stages]])
     pub level1: Option<LevelOne>,
     /// first forward mode of the complete model at MCS
@@ -515,16 +558,35 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         },
     )?;
     warnings.extend(cb.warnings.iter().cloned());
-    let mut criticals: Vec<f64> = cb
+    // the forward (and mixed or straight-line) criticals, lowest `max_modes`, and as many
+    // backward ones: a backward critical whose mode the unbalance excites (anisotropic
+    // supports make its orbit elliptical) has a response peak of its own and is a case too
+    let crit_of = |backward: bool| -> Vec<(f64, Option<Whirl>)> {
+        let mut v: Vec<(f64, Option<Whirl>)> = cb
+            .critical_speeds
+            .iter()
+            .filter(|c| (c.whirl == Some(Whirl::Backward)) == backward && c.speed_rad_s > 0.0)
+            .map(|c| (c.speed_rad_s, c.whirl))
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v.dedup_by(|a, b| (a.0 - b.0).abs() < 1e-6 * b.0.abs());
+        v.truncate(opts.max_modes);
+        v
+    };
+    let forward_criticals = crit_of(false);
+    let mut criticals = forward_criticals.clone();
+    criticals.extend(crit_of(true));
+    criticals.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // every critical speed of the Campbell analysis, rpm: a backward case's peak must be
+    // nearer its own critical than any other
+    let all_crit_rpm: Vec<f64> = cb
         .critical_speeds
         .iter()
-        .filter(|c| c.whirl != Some(Whirl::Backward) && c.speed_rad_s > 0.0)
-        .map(|c| c.speed_rad_s)
+        .filter(|c| c.speed_rad_s > 0.0)
+        .map(|c| c.speed_rpm)
         .collect();
-    criticals.sort_by(|a, b| a.total_cmp(b));
-    criticals.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * b.abs());
-    criticals.truncate(opts.max_modes);
-    if criticals.is_empty() {
+    let mut backward_not_excited = Vec::new();
+    if forward_criticals.is_empty() {
         warnings.push(Warning::new(
             "api617_no_critical",
             format!(
@@ -545,13 +607,16 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
     report_nodes.dedup();
     let n_shaft = model.n_shaft_nodes();
     let mut cases = Vec::new();
-    for (ci, &wc) in criticals.iter().enumerate() {
+    for (ck, &(wc, crit_whirl)) in criticals.iter().enumerate() {
+        let backward = crit_whirl == Some(Whirl::Backward);
+        // case number: a backward critical the unbalance does not excite makes no case
+        let ci = cases.len();
         // 3. the mode at its critical speed and where to put the unbalance
         let mr = modal(
             model,
             wc,
             &ModalOptions {
-                n_modes: 2 * (ci + 4),
+                n_modes: 2 * (ck + 4),
                 method: opts.method,
                 ..Default::default()
             },
@@ -559,7 +624,9 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         let mode = mr
             .modes
             .iter()
-            .filter(|m| m.category.is_oscillatory() && m.whirl != Some(Whirl::Backward))
+            .filter(|m| {
+                m.category.is_oscillatory() && (m.whirl == Some(Whirl::Backward)) == backward
+            })
             .min_by(|a, b| {
                 (a.damped_frequency_rad_s - wc)
                     .abs()
@@ -664,8 +731,11 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
             nodes: None,
             ..uopts.clone()
         };
-        // orbit major axis (µm pk-pk) of one node at one speed (rad/s)
-        let at = |node: usize, w: f64| -> Result<f64, rotorlab_core::CoreError> {
+        // a reading (µm pk-pk) of one node at one speed (rad/s)
+        let at_curve = |node: usize,
+                        curve: PeakCurve,
+                        w: f64|
+         -> Result<f64, rotorlab_core::CoreError> {
             let rr = unbalance_response(
                 model,
                 &[w],
@@ -675,57 +745,85 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
                 },
             )
             .map_err(|e| rotorlab_core::CoreError::invalid("response refinement", e.to_string()))?;
-            Ok(2e6 * rr.nodes[0].major_m[0])
+            Ok(curve.reading(&rr.nodes[0], 0))
         };
-        let major_pp = |node: usize| -> Vec<f64> {
+        let at = |node: usize, w: f64| at_curve(node, PeakCurve::MajorAxis, w);
+        let curve_pp = |node: usize, curve: PeakCurve| -> Vec<f64> {
             r.nodes
                 .iter()
                 .find(|n| n.node == node)
-                .map(|n| n.major_m.iter().map(|m| 2e6 * m).collect())
+                .map(|n| (0..n.major_m.len()).map(|k| curve.reading(n, k)).collect())
                 .unwrap_or_default()
         };
+        let major_pp = |node: usize| curve_pp(node, PeakCurve::MajorAxis);
         let rpm: Vec<f64> = r.speeds_rpm.clone();
         let crit_rpm = rad_s_to_rpm(wc);
         let to_w = |n: f64| n * PI / 30.0;
         // the case's own peak: at each probe the local maximum nearest the critical speed
         // (within ±20 %; a larger peak of another mode in the window is not this case's), then
-        // the probe whose peak is largest among those nearest the critical
-        let mut cands: Vec<(usize, usize, f64)> = Vec::new();
-        for &p in &probe_nodes {
-            let a = major_pp(p);
-            let near = (1..a.len().saturating_sub(1))
-                .filter(|&k| {
-                    a[k] >= a[k - 1]
-                        && a[k] >= a[k + 1]
-                        && a[k] > 0.0
-                        && (rpm[k] - crit_rpm).abs() <= 0.2 * crit_rpm
-                })
-                .min_by(|x, y| {
-                    (rpm[*x] - crit_rpm)
-                        .abs()
-                        .total_cmp(&(rpm[*y] - crit_rpm).abs())
-                });
-            if let Some(k) = near {
-                cands.push((p, k, a[k]));
+        // the probe whose peak is largest among those nearest the critical. The orbit major
+        // axis first; when no bearing's major axis has such a peak (a split critical whose
+        // direction is stiff at the bearings, hidden under the other direction's larger
+        // orbit), the x and y probe readings. A backward case's peak must also lie nearer its
+        // own critical than any other critical speed.
+        let own = |k: usize| -> bool {
+            (rpm[k] - crit_rpm).abs() <= 0.2 * crit_rpm
+                && (!backward
+                    || all_crit_rpm
+                        .iter()
+                        .filter(|c| (**c - crit_rpm).abs() > 1e-9 * crit_rpm)
+                        .all(|c| (rpm[k] - crit_rpm).abs() < (rpm[k] - c).abs()))
+        };
+        let mut chosen: Option<(usize, PeakCurve, usize, f64)> = None;
+        for curves in [
+            &[PeakCurve::MajorAxis][..],
+            &[PeakCurve::X, PeakCurve::Y][..],
+        ] {
+            let mut cands: Vec<(usize, PeakCurve, usize, f64)> = Vec::new();
+            for &p in &probe_nodes {
+                for &curve in curves {
+                    let a = curve_pp(p, curve);
+                    let near = (1..a.len().saturating_sub(1))
+                        .filter(|&k| a[k] >= a[k - 1] && a[k] >= a[k + 1] && a[k] > 0.0 && own(k))
+                        .min_by(|x, y| {
+                            (rpm[*x] - crit_rpm)
+                                .abs()
+                                .total_cmp(&(rpm[*y] - crit_rpm).abs())
+                        });
+                    if let Some(k) = near {
+                        cands.push((p, curve, k, a[k]));
+                    }
+                }
+            }
+            let dmin = cands
+                .iter()
+                .map(|c| (rpm[c.2] - crit_rpm).abs())
+                .fold(f64::INFINITY, f64::min);
+            chosen = cands
+                .iter()
+                .filter(|c| (rpm[c.2] - crit_rpm).abs() <= dmin + 0.01 * crit_rpm)
+                .max_by(|x, y| x.3.total_cmp(&y.3))
+                .copied();
+            if chosen.is_some() {
+                break;
             }
         }
-        let dmin = cands
-            .iter()
-            .map(|c| (rpm[c.1] - crit_rpm).abs())
-            .fold(f64::INFINITY, f64::min);
-        let chosen = cands
-            .iter()
-            .filter(|c| (rpm[c.1] - crit_rpm).abs() <= dmin + 0.01 * crit_rpm)
-            .max_by(|x, y| x.2.total_cmp(&y.2))
-            .copied();
+        if backward && chosen.is_none() {
+            backward_not_excited.push(crit_rpm);
+            continue;
+        }
         let peak_resolved = chosen.is_some();
         let mut refined: Option<api::HalfPower> = None;
-        if let Some((p, k, _)) = chosen {
-            let a = major_pp(p);
+        if let Some((p, curve, k, _)) = chosen {
+            let a = curve_pp(p, curve);
             if let Some(h) = api::half_power(&rpm, &a, k) {
                 // the peak: golden section on the response between the neighbouring samples
-                let (xp, yp) = golden_max(|w| at(p, w), to_w(rpm[k - 1]), to_w(rpm[k + 1]))
-                    .map_err(|e| LateralError::analysis("API response peak", e))?;
+                let (xp, yp) = golden_max(
+                    |w| at_curve(p, curve, w),
+                    to_w(rpm[k - 1]),
+                    to_w(rpm[k + 1]),
+                )
+                .map_err(|e| LateralError::analysis("API response peak", e))?;
                 let (xp, yp) = if yp >= a[k] {
                     (rad_s_to_rpm(xp), yp)
                 } else {
@@ -736,7 +834,7 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
                 let lo = (0..k).rev().find(|&i| a[i] <= half);
                 let hi = (k + 1..a.len()).find(|&i| a[i] <= half);
                 if let (Some(i), Some(j)) = (lo, hi) {
-                    let mut f = |w: f64| at(p, w).map(|v| v - half);
+                    let mut f = |w: f64| at_curve(p, curve, w).map(|v| v - half);
                     let tol = 1e-9 * wc;
                     let n1 = brent(
                         &mut f,
@@ -783,15 +881,16 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
                 ),
             ));
         }
+        let peak_curve = chosen.map(|c| c.1);
         let (probe_node, peak_rpm, peak_um, hp, af) = match (refined, chosen) {
-            (Some(h), Some((p, _, _))) => (
+            (Some(h), Some((p, _, _, _))) => (
                 Some(p),
                 Some(h.peak_speed),
                 Some(h.peak_amplitude),
                 Some([h.n1, h.n2]),
                 Some(h.af),
             ),
-            (None, Some((p, k, a))) => (Some(p), Some(rpm[k]), Some(a), None, None),
+            (None, Some((p, _, k, a))) => (Some(p), Some(rpm[k]), Some(a), None, None),
             _ => (None, None, None, None, None),
         };
         let (side, actual, required, margin_pass) = match (af, peak_rpm) {
@@ -876,6 +975,8 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         cases.push(ApiCase {
             case: ci + 1,
             critical_speed_rpm: crit_rpm,
+            whirl: crit_whirl,
+            peak_curve,
             shape: if conical { "conical" } else { "translatory" }.into(),
             unbalances,
             probe_node,
@@ -1108,6 +1209,7 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         journals,
         avl_um: avl,
         cases,
+        backward_not_excited_rpm: backward_not_excited,
         level1,
         complete_model,
         pass,
