@@ -311,3 +311,97 @@ fn round_off_real_parts_are_not_negative_damping() {
     assert_eq!(unstable.len(), 1);
     assert!(rel(unstable[0].log_dec.unwrap(), ross) < 1e-6);
 }
+
+/// QA (docs walk): with the default 12 lines, m3's Campbell stopped with "only 11 oscillating
+/// modes found at 1320.0 rpm for 12 tracked lines": overdamped (real) roots took the solver's
+/// 15 slots. The speed is now solved again with more roots, and the two crossings are ROSS's
+/// (1e-7 as above) on 61 speeds from 0 to 9000 rpm.
+#[test]
+fn m3_with_twelve_lines_solves_again_past_overdamped_roots() {
+    let model = load_model(&repo("testdata/qa/m3_speed_tables.toml")).unwrap();
+    let reference = json("testdata/ross/qa_m3_critical_speeds.json");
+    let want: Vec<f64> = reference["critical_speeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["speed_rpm"].as_f64().unwrap())
+        .collect();
+    let r = campbell(
+        &model,
+        &rpm_grid(0.0, 9000.0, 61),
+        &CampbellOptions {
+            n_modes: 12,
+            orders: vec![1.0],
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let got: Vec<f64> = r.critical_speeds.iter().map(|c| c.speed_rpm).collect();
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(rel(*g, *w) < 1e-7, "{g} rpm against ROSS {w} rpm");
+    }
+    assert_eq!(r.modes.len(), 12);
+}
+
+/// QA (docs walk): 80 modes of an undamped, non-spinning free shaft (84 DOFs) by the default
+/// solver came with one "overdamped" and five "underdamped" roots (log dec up to 0.0026).
+/// With no damping every root is on the imaginary axis (theory): `auto` now solves densely
+/// when a quarter of the roots or more are asked for, and every root has |σ| ≤ 1e-9·|λ|.
+/// Asking for more modes than exist warns `fewer_modes`.
+#[test]
+fn many_modes_of_an_undamped_model_are_undamped() {
+    let text = r#"
+name = "free shaft"
+[[materials]]
+name = "steel"
+E = "211 GPa"
+nu = 0.3
+density = "7810 kg/m^3"
+[[shaft]]
+length = "1 m"
+od = "50 mm"
+material = "steel"
+elements = 20
+"#;
+    let model = rotorlab_lateral::native::parse(text, "free.toml").unwrap();
+    let r = modal(
+        &model,
+        0.0,
+        &ModalOptions {
+            n_modes: 80,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(r.modes.len(), 80);
+    // the 4 rigid-body roots are zeros to round-off (|λ| ~ 1e-4 of a spectrum to 1e6 rad/s)
+    let flexible: Vec<_> = r
+        .modes
+        .iter()
+        .filter(|m| m.category.is_oscillatory())
+        .collect();
+    assert_eq!(flexible.len(), 76);
+    for m in flexible {
+        let l = c64_of(m.eigenvalue);
+        assert!(l.re.abs() <= 1e-9 * l.norm(), "mode {}: {l}", m.mode);
+    }
+    let r = modal(
+        &model,
+        0.0,
+        &ModalOptions {
+            n_modes: 1000,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        r.warnings.iter().any(|w| w.code == "fewer_modes"),
+        "{:?}",
+        r.warnings
+    );
+}
+
+fn c64_of(v: [f64; 2]) -> faer::c64 {
+    faer::c64::new(v[0], v[1])
+}

@@ -394,25 +394,34 @@ pub fn campbell(
                 .map(|&i| (prev_pairs[i].vector.as_slice(), prev_pairs[i].lambda))
                 .collect();
             let cand_pairs = &after[0].pairs;
-            if cand_pairs.len() < n_lines {
+            // fewer oscillating roots than lines: real (overdamped) roots took solver slots
+            // (QA: 12 lines, 11 oscillating of the 15 roots at 1320 rpm); solve again with more
+            let short = cand_pairs.len() < n_lines;
+            let more_possible = n_asked < asm.ndof && (short || n_asked < 4 * n_roots);
+            if short && !more_possible {
                 return Err(LateralError::invalid(
                     "modes",
                     format!(
-                        "only {} oscillating modes found at {:.1} rpm for {n_lines} tracked lines",
+                        "only {} oscillating modes found at {:.1} rpm for {n_lines} tracked lines (the others are overdamped); ask for fewer modes",
                         cand_pairs.len(),
                         rad_s_to_rpm(speeds[s])
                     ),
                 ));
             }
-            let cand: Vec<(&[c64], c64)> = cand_pairs
-                .iter()
-                .map(|p| (p.vector.as_slice(), p.lambda))
-                .collect();
-            let m = match_modes(&prev, &cand);
-            let weak = m.iter().enumerate().any(|(l, (_, mv))| {
-                *mv < TRACKING_MAC_WARN && !degenerate(prev_pairs, chosen[s - 1][l])
-            });
-            if !weak || n_asked >= 4 * n_roots || n_asked >= asm.ndof {
+            let m = if short {
+                Vec::new()
+            } else {
+                let cand: Vec<(&[c64], c64)> = cand_pairs
+                    .iter()
+                    .map(|p| (p.vector.as_slice(), p.lambda))
+                    .collect();
+                match_modes(&prev, &cand)
+            };
+            let weak = short
+                || m.iter().enumerate().any(|(l, (_, mv))| {
+                    *mv < TRACKING_MAC_WARN && !degenerate(prev_pairs, chosen[s - 1][l])
+                });
+            if !weak || !more_possible {
                 break m;
             }
             n_asked = (2 * n_asked).min(asm.ndof);

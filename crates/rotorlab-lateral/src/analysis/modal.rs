@@ -420,6 +420,17 @@ pub fn modal_with(
     let (mut modes, w) = build_modes(model, &roots.pairs, scale, &sigma_error);
     modes.truncate(opts.n_modes);
     warnings.extend(w);
+    if modes.len() < opts.n_modes {
+        warnings.push(Warning::new(
+            "fewer_modes",
+            format!(
+                "{} modes were asked for; the model has {} DOFs and {} roots were found",
+                opts.n_modes,
+                asm.ndof,
+                modes.len()
+            ),
+        ));
+    }
     let (undamped, divergence) = if opts.undamped {
         let (ks, nonsym) = symmetric_part(asm, &sm.k);
         if nonsym {

@@ -24,6 +24,11 @@ pub enum Method {
 /// Largest model solved densely by [`Method::Auto`].
 pub const DENSE_MAX_DOF: usize = 64;
 
+/// Largest model [`Method::Auto`] solves densely when a quarter of its roots or more are asked
+/// for: a Krylov space that nearly spans the state space gives spurious roots at the top of
+/// the spectrum (QA: 80 of an 84-DOF undamped shaft's roots came with invented damping).
+pub const DENSE_MAX_DOF_MANY_ROOTS: usize = 200;
+
 /// Roots at one speed.
 #[derive(Debug, Clone)]
 pub struct RootSet {
@@ -132,7 +137,8 @@ impl Driver {
                             && p.slot(i, i).is_none_or(|k| d[k] == 0.0)
                     })
                     .count();
-                if massless > 0 {
+                let many = 4 * n_roots >= asm.ndof && asm.ndof <= DENSE_MAX_DOF_MANY_ROOTS;
+                if massless > 0 || (many && self.requested == Method::Auto) {
                     if self.requested == Method::Auto {
                         self.solver = None;
                         self.method = Method::Dense;
