@@ -48,6 +48,21 @@ fn api617_example_report() {
         let want = 2.0 * 6350.0 * w / 10500.0;
         assert!((u["magnitude_g_mm"].as_f64().unwrap() - want).abs() < 1e-9 * want);
     }
+    // the new case fields; the 5665 rpm backward critical is not excited (no case)
+    assert_eq!(cases[0]["whirl"], "forward");
+    assert_eq!(cases[0]["peak_curve"], "major_axis");
+    let bne = v["backward_not_excited_rpm"].as_array().unwrap();
+    assert_eq!(bne.len(), 1, "{bne:?}");
+    // both bearing tables end at 12000 rpm and the analysis runs to 125 % of trip: one
+    // extrapolation warning per bearing (QA: only 'bearing 1' was named)
+    let subjects: Vec<&str> = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["code"] == "extrapolation")
+        .filter_map(|w| w["subject"].as_str())
+        .collect();
+    assert_eq!(subjects, ["bearing 1", "bearing 2"], "{}", v["warnings"]);
     let l = &v["level1"];
     // the two stages by the Level I formula at N = MCS
     let q = |p: f64, d: f64, h: f64, r: f64| p * 3.0 * 9.55 / (d * h * 10500.0) * r;

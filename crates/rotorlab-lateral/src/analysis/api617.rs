@@ -1185,17 +1185,17 @@ pub fn api617(model: &RotorModel, opts: &Api617Options) -> Result<Api617Result, 
         warnings.push(Warning::new("api617_not_assessed", n.clone()));
     }
     let pass = verdict == "pass";
-    // one warning per kind (e.g. extrapolation at several speeds)
-    let mut seen = Vec::new();
+    // one warning per kind and subject (e.g. extrapolation at several speeds, once per
+    // bearing as the other commands give it)
+    let mut seen: Vec<Warning> = Vec::new();
     warnings.retain(|w| {
-        let key = w.code.clone();
         if w.code.starts_with("api617") {
             return true;
         }
-        if seen.contains(&key) {
+        if w.is_repeated_in(&seen) {
             false
         } else {
-            seen.push(key);
+            seen.push(w.clone());
             true
         }
     });
