@@ -39,7 +39,7 @@ pub struct IsoCheck {
     pub mass_kg: f64,
     /// maximum service speed, rpm
     pub service_speed_rpm: f64,
-    /// U_per = 9549 G m / n, g·mm
+    /// U_per = (60000/2π) G m / n ≈ 9549.3 G m / n, g·mm
     pub u_per_g_mm: f64,
     /// U_per in oz·in
     pub u_per_oz_in: f64,

@@ -242,7 +242,15 @@ pub fn parse_polar(field: &str, text: &str) -> Result<Polar> {
                     format!("'{text}' has more than one '@' (write MAGNITUDE@ANGLE)"),
                 ));
             }
-            (l, Some(parse_angle_deg(field, r)?))
+            // an angle error names the whole reading, not only its angle part
+            let angle = parse_angle_deg(field, r).map_err(|e| match e {
+                BalanceError::Invalid { field, message } => BalanceError::Invalid {
+                    field,
+                    message: message.replacen(&format!("'{r}'"), &format!("'{text}'"), 1),
+                },
+                other => other,
+            })?;
+            (l, Some(angle))
         }
         None => (text, None),
     };

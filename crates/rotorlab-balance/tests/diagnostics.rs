@@ -163,7 +163,7 @@ fn bad_input() {
     ))
     .to_string();
     assert!(
-        m.contains("runs[0].readings.S") && m.contains("1200") && m.contains("-360..360"),
+        m.contains("runs[0].readings.S") && m.contains("'40@1200'") && m.contains("-360..360"),
         "{m}"
     );
     let m = err(&format!(

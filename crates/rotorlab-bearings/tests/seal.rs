@@ -79,7 +79,7 @@ fn kanki_kawakami_leakage_blind() {
 /// (stationary supply plenum; the reference does not give it). Tolerance: the 30 % of
 /// the measured value (a bulk-flow model against measurements), compared with the mean of
 /// the measured direct pair (Kxx, Kyy) and of the measured cross pair (kxy, −kyx); signs as in
-/// the measured matrices. The added mass is printed: the model gives about +45 %, outside
+/// the measured matrices. The added mass is printed: the model gives about +39 %, outside
 /// 30 % (asserted only within 50 %). Note that k depends strongly on the unknown inlet swirl
 /// (6.0 → 17.1 MN/m for u₀ = 0 → 0.5 with Blasius friction).
 #[test]

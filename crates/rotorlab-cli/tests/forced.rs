@@ -497,3 +497,49 @@ fn unstable_rotor_forced_response_is_warned_about() {
             .any(|w| w["code"] == "unstable_at_speed")
     );
 }
+
+/// `frf --force`: the response to a harmonic force F = 100 N at a 30° lead at 2x is F times
+/// the receptance column of 2x (linearity; 1e-9), at the speed given, which the JSON names
+/// (`speed_rpm`, documented as kept; QA: it was missing with `--force`).
+#[test]
+fn frf_force_response_is_force_times_receptance() {
+    let model = repo("examples/friswell_5_9_1.toml");
+    let common = [
+        "--output",
+        "2x,4y",
+        "--frequencies",
+        "5Hz..80Hz:8",
+        "--speed",
+        "3000rpm",
+        "--json",
+        "-q",
+    ];
+    let mut a = vec!["frf", model.as_str(), "--input", "2x"];
+    a.extend(common);
+    let h = json(&a);
+    let mut b = vec!["frf", model.as_str(), "--force", "2x:100N@30"];
+    b.extend(common);
+    let r = json(&b);
+    for v in [&r, &h] {
+        assert!(
+            (v["speed_rpm"].as_f64().unwrap() - 3000.0).abs() < 1e-9,
+            "{}",
+            v["speed_rpm"]
+        );
+    }
+    let f = (
+        100.0 * 30f64.to_radians().cos(),
+        100.0 * 30f64.to_radians().sin(),
+    );
+    for (o, out) in r["outputs"].as_array().unwrap().iter().enumerate() {
+        for k in 0..8 {
+            let (hr, hi) = c(&h["pairs"][o]["h"][k]);
+            let (xr, xi) = c(&out["response"][k]);
+            let (er, ei) = (f.0 * hr - f.1 * hi, f.0 * hi + f.1 * hr);
+            assert!(
+                (xr - er).hypot(xi - ei) <= 1e-9 * er.hypot(ei),
+                "output {o}, frequency {k}: {xr} {xi} vs {er} {ei}"
+            );
+        }
+    }
+}

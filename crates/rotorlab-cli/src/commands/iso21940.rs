@@ -134,7 +134,7 @@ pub fn run(a: Args, ctx: &Context) -> Result<(), Failure> {
     if a.json {
         return output::print_json("iso21940", &out);
     }
-    println!("{EDITION}: permissible residual unbalance U_per = 9549 G m / n");
+    println!("{EDITION}: permissible residual unbalance U_per = 9549.3 G m / n (60000/2pi)");
     println!(
         "grade G {g} mm/s{}, rotor mass {mass:.3} kg, maximum service speed {speed_rpm:.1} rpm",
         out.grade_examples

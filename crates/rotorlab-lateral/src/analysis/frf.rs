@@ -437,6 +437,8 @@ pub struct HarmonicResult {
     pub model: String,
     /// frequency axis
     pub sweep: Sweep,
+    /// rotor speed, rpm (`null` when synchronous)
+    pub speed_rpm: Option<f64>,
     /// excitation frequencies, rad/s
     pub frequencies_rad_s: Vec<f64>,
     /// excitation frequencies, Hz
@@ -485,6 +487,10 @@ pub fn harmonic_response(
     Ok(HarmonicResult {
         model: model.name.clone(),
         sweep,
+        speed_rpm: match sweep {
+            Sweep::Fixed { speed_rad_s } => Some(rad_s_to_rpm(speed_rad_s)),
+            Sweep::Synchronous => None,
+        },
         frequencies_hz: frequencies.iter().map(|w| rad_s_to_hz(*w)).collect(),
         frequencies_rad_s: frequencies.to_vec(),
         forces: forces.to_vec(),
