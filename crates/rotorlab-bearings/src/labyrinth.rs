@@ -1033,7 +1033,7 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<LabyrinthSeal, BearingEr
     }
     let si = |v: &Value, q: Quantity, f: &str| {
         v.si(q, f)
-            .map_err(|e| BearingError::invalid(field(f), e.to_string()))
+            .map_err(|e| BearingError::invalid(field(f), e.message()))
     };
     let radius = match (&raw.diameter, &raw.radius) {
         (Some(d), None) => si(d, Quantity::Length, "diameter")? / 2.0,

@@ -568,7 +568,7 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<Definition, BearingError
     let field = |f: &str| format!("{file}: {f}");
     let si = |v: &Value, q: Quantity, f: &str| {
         v.si(q, f)
-            .map_err(|e| BearingError::invalid(field(f), e.to_string()))
+            .map_err(|e| BearingError::invalid(field(f), e.message()))
     };
     if raw.kind != "magnetic" {
         return Err(BearingError::invalid(

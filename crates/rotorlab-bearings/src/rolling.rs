@@ -921,7 +921,7 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<Definition, BearingError
     let raw: Raw = crate::file::from_table(table, file)?;
     let si = |v: &Value, q: Quantity, f: &str| {
         v.si(q, f)
-            .map_err(|e| BearingError::invalid(format!("{file}: {f}"), e.to_string()))
+            .map_err(|e| BearingError::invalid(format!("{file}: {f}"), e.message()))
     };
     let opt = |v: &Option<Value>, q: Quantity, f: &str, default: f64| match v {
         Some(v) => si(v, q, f),

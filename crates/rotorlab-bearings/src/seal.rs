@@ -1111,7 +1111,7 @@ pub fn parse(table: &toml::Table, file: &str) -> Result<AnnularSeal, BearingErro
     }
     let si = |v: &Value, q: Quantity, f: &str| {
         v.si(q, f)
-            .map_err(|e| BearingError::invalid(format!("{file}: {f}"), e.to_string()))
+            .map_err(|e| BearingError::invalid(format!("{file}: {f}"), e.message()))
     };
     let radius = match (&raw.diameter, &raw.radius) {
         (Some(d), None) => si(d, Quantity::Length, "diameter")? / 2.0,

@@ -562,3 +562,93 @@ fn speed_reference_warnings_are_in_the_json() {
         codes(&cascade)
     );
 }
+
+/// QA (docs walk): inputs a new user gets wrong, each with a message that names the problem.
+/// A rotor model given to `signal` (it read "malformed CSV: record 32 … found record with 2
+/// fields"); a WAV file cut short (it read hound's "Failed to read enough bytes."); sidebands
+/// 0 Hz apart (accepted, with "use more lines (at least inf…)"); a band above half the sample
+/// rate (accepted silently, labelled up to 100 kHz).
+#[test]
+fn signal_input_mistakes_are_named() {
+    let (code, _, err) = run(&["signal", "info", &repo("examples/friswell_5_9_1.toml")]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("not a recording") && err.contains("looks like a rotor model"),
+        "{err}"
+    );
+    // a 1000-frame 16-bit WAV cut at 1000 bytes
+    let mut wav = Vec::new();
+    let data: Vec<u8> = (0..1000i16).flat_map(|v| v.to_le_bytes()).collect();
+    wav.extend(b"RIFF");
+    wav.extend(&(36 + data.len() as u32).to_le_bytes());
+    wav.extend(b"WAVEfmt ");
+    wav.extend(&16u32.to_le_bytes());
+    wav.extend(&1u16.to_le_bytes()); // PCM
+    wav.extend(&1u16.to_le_bytes()); // mono
+    wav.extend(&8000u32.to_le_bytes());
+    wav.extend(&16000u32.to_le_bytes());
+    wav.extend(&2u16.to_le_bytes());
+    wav.extend(&16u16.to_le_bytes());
+    wav.extend(b"data");
+    wav.extend(&(data.len() as u32).to_le_bytes());
+    wav.extend(&data);
+    let full = tmp("full.wav");
+    std::fs::write(&full, &wav).unwrap();
+    let (code, _, err) = run(&["signal", "spectrum", full.to_str().unwrap(), "--units", "g"]);
+    assert_eq!(code, 0, "{err}");
+    let cut = tmp("cut.wav");
+    std::fs::write(&cut, &wav[..1000]).unwrap();
+    let (code, _, err) = run(&["signal", "spectrum", cut.to_str().unwrap(), "--units", "g"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("ends at frame 478 of the 1000") && err.contains("truncated"),
+        "{err}"
+    );
+    let head = tmp("head.wav");
+    std::fs::write(&head, &wav[..16]).unwrap();
+    let (code, _, err) = run(&["signal", "spectrum", head.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("ends before its header does"), "{err}");
+    let f = full.to_str().unwrap();
+    let (code, _, err) = run(&[
+        "signal",
+        "spectrum",
+        f,
+        "--units",
+        "g",
+        "--sidebands",
+        "100Hz:0Hz",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("--sidebands") && err.contains("above 0 Hz"),
+        "{err}"
+    );
+    // 8 kHz: the spectrum ends at 4 kHz
+    let (code, _, err) = run(&[
+        "signal",
+        "spectrum",
+        f,
+        "--units",
+        "g",
+        "--band",
+        "5kHz..6kHz",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--band") && err.contains("4000 Hz"), "{err}");
+    let (code, out, err) = run(&[
+        "signal",
+        "spectrum",
+        f,
+        "--units",
+        "g",
+        "--band",
+        "1kHz..100kHz",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("band_clipped") || err.contains("the band ends there"),
+        "{err}"
+    );
+    assert!(out.contains("band 1000.000 .. 4000.000 Hz"), "{out}");
+}

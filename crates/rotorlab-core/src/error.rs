@@ -55,6 +55,15 @@ impl CoreError {
             message: message.into(),
         }
     }
+
+    /// What is wrong, without the field of an [`CoreError::Invalid`] (for a caller that names
+    /// the field itself; "temperature: temperature: …" otherwise); other errors as displayed.
+    pub fn message(&self) -> String {
+        match self {
+            CoreError::Invalid { message, .. } => message.clone(),
+            e => e.to_string(),
+        }
+    }
 }
 
 /// Result type of the core crate.

@@ -8,6 +8,7 @@ use rotorlab_core::units::{self, Quantity};
 use rotorlab_lateral::analysis::statics::{
     Load, StaticOptions, StaticResult, Supports, static_analysis,
 };
+use rotorlab_lateral::model::ConnectionKind;
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -87,7 +88,9 @@ pub fn print_table(r: &StaticResult) {
         "gravity ({:.5}, {:.5}) m/s^2; applied load ({:.3}, {:.3}) N",
         r.gravity_m_s2[0], r.gravity_m_s2[1], r.applied_n[0], r.applied_n[1]
     );
-    println!("bearing reactions (force of the bearing on the shaft) and journal loads:");
+    println!(
+        "reactions (force of each bearing, seal or cross-coupling on the shaft) and journal loads:"
+    );
     println!(
         "{:>16}  {:>5}  {:>9}  {:>12}  {:>12}  {:>12}  {:>9}",
         "bearing", "node", "z (m)", "Fx (N)", "Fy (N)", "load (N)", "load deg"
@@ -134,7 +137,22 @@ fn bearing_loads_toml(r: &StaticResult) -> String {
         r.supports.as_str(),
         r.speed_rpm
     );
-    for b in &r.bearings {
+    // the journal loads a bearing calculator needs: seals and cross-couplings are not bearings
+    for b in r
+        .bearings
+        .iter()
+        .filter(|b| b.kind != ConnectionKind::Bearing)
+    {
+        s.push_str(&format!(
+            "# '{}' (node {}) is not a bearing: its static force ({:.4} N) is left out\n",
+            b.name, b.node, b.load_n
+        ));
+    }
+    for b in r
+        .bearings
+        .iter()
+        .filter(|b| b.kind == ConnectionKind::Bearing)
+    {
         s.push_str(&format!(
             "\n[[bearing]]\nname = \"{}\"\nnode = {}\nload = \"{:.4} N\"\nload_angle = \"{:.3} deg\"\nload_x = \"{:.4} N\"\nload_y = \"{:.4} N\"\n",
             b.name, b.node, b.load_n, b.load_angle_deg, -b.fx_n, -b.fy_n

@@ -197,11 +197,91 @@ fn describe(head: &[u8], claimed: Format) -> String {
     format!("{wanted} (first bytes: {first})")
 }
 
+/// A text file that failed as CSV but is another rotorlab input (a model, a case file, …):
+/// say so and name the command that reads it (QA: a rotor model read "malformed CSV: record
+/// 32 … found record with 2 fields").
+fn not_a_recording(path: &Path, e: SignalError) -> SignalError {
+    if !matches!(e, SignalError::Format { .. }) {
+        return e;
+    }
+    match std::fs::read_to_string(path)
+        .ok()
+        .and_then(|t| rotorlab_core::input_kind::guess(&t))
+    {
+        Some(k) => SignalError::format(
+            path,
+            format!(
+                "not a recording (CSV, WAV, MAT v5 or UFF 58): this file looks like {}",
+                k.describe()
+            ),
+        ),
+        None => e,
+    }
+}
+
+/// A text file that is a rotorlab input (a TOML or JSON model, case file, …) is not read as a
+/// CSV recording (QA: a rotor model read as a one-column CSV of 40 "samples"): a `.toml` or
+/// `.json` file, or one whose first line is a TOML `[section]` or `key = value`, that parses as
+/// such an input.
+fn refuse_config(path: &Path) -> Result<()> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    let config_ext = ext == "toml" || ext == "json";
+    let first = {
+        use std::io::Read;
+        let mut head = Vec::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(4096).read_to_end(&mut head))
+            .map_err(|e| SignalError::io(path, e))?;
+        String::from_utf8_lossy(&head)
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with('#'))
+            .unwrap_or_default()
+            .to_string()
+    };
+    let toml_like = first.starts_with('[')
+        || first.split_once('=').is_some_and(|(k, _)| {
+            let k = k.trim();
+            !k.is_empty()
+                && k.chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "_-.\"".contains(c))
+        });
+    if !(config_ext || toml_like) {
+        return Ok(());
+    }
+    let kind = std::fs::read_to_string(path)
+        .ok()
+        .and_then(|t| rotorlab_core::input_kind::guess(&t));
+    match (kind, config_ext) {
+        (Some(k), _) => Err(SignalError::format(
+            path,
+            format!(
+                "not a recording (CSV, WAV, MAT v5 or UFF 58): this file looks like {}",
+                k.describe()
+            ),
+        )),
+        (None, true) => Err(SignalError::format(
+            path,
+            format!("not a recording: a .{ext} file (recordings are CSV, WAV, MAT v5 or UFF 58)"),
+        )),
+        (None, false) => Ok(()),
+    }
+}
+
 /// List the channels, sample rates, lengths, units and RPM variables of a file.
 pub fn info(path: &Path, opts: &ReadOptions) -> Result<FileInfo> {
     let format = detect(path)?;
+    if format == Format::Csv {
+        refuse_config(path)?;
+    }
     let (channels, scalars) = match format {
-        Format::Csv => (csv::info(path, opts)?, Vec::new()),
+        Format::Csv => (
+            csv::info(path, opts).map_err(|e| not_a_recording(path, e))?,
+            Vec::new(),
+        ),
         Format::Wav => (wav::info(path)?, Vec::new()),
         Format::Mat => mat::info(path)?,
         Format::Uff => (uff::info(path)?, Vec::new()),
@@ -230,8 +310,12 @@ pub fn read(path: &Path, channel: Option<&str>, opts: &ReadOptions) -> Result<Si
     if let Some(fs) = opts.fs_hz {
         crate::channel::check_fs(&format!("{}", path.display()), fs)?;
     }
-    let mut sig = match detect(path)? {
-        Format::Csv => csv::read(path, channel, opts)?,
+    let format = detect(path)?;
+    if format == Format::Csv {
+        refuse_config(path)?;
+    }
+    let mut sig = match format {
+        Format::Csv => csv::read(path, channel, opts).map_err(|e| not_a_recording(path, e))?,
         Format::Wav => wav::read(path, channel, opts)?,
         Format::Mat => mat::read(path, channel, opts)?,
         Format::Uff => uff::read(path, channel, opts)?,

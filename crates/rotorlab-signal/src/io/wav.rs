@@ -11,8 +11,19 @@ use crate::error::{Result, SignalError};
 use crate::units::EngUnit;
 use std::path::Path;
 
+/// An I/O error of a file that ends too soon (hound reports it as ErrorKind::Other with
+/// "Failed to read enough bytes.").
+fn cut_short(io: &std::io::Error) -> bool {
+    io.kind() == std::io::ErrorKind::UnexpectedEof || io.to_string().contains("read enough bytes")
+}
+
 fn open(path: &Path) -> Result<hound::WavReader<std::io::BufReader<std::fs::File>>> {
     hound::WavReader::open(path).map_err(|e| match e {
+        // hound's "Failed to read enough bytes." of a file cut short
+        hound::Error::IoError(io) if cut_short(&io) => SignalError::format(
+            path,
+            "not a readable WAV file: it ends before its header does (truncated or not a WAV file)",
+        ),
         hound::Error::IoError(io) => SignalError::io(path, io),
         other => SignalError::format(path, format!("not a readable WAV file: {other}")),
     })
@@ -55,8 +66,16 @@ pub fn read(path: &Path, channel: Option<&str>, opts: &ReadOptions) -> Result<Si
     let mut warnings = Vec::new();
     let fs = resolve_fs(path, Some(spec.sample_rate as f64), opts, &mut warnings, "")?;
     let mut x = Vec::with_capacity(frames);
-    let fmt_err =
-        |e: hound::Error, i: usize| SignalError::format(path, format!("sample {}: {e}", i / nch));
+    let fmt_err = |e: hound::Error, i: usize| match e {
+        hound::Error::IoError(io) if cut_short(&io) => SignalError::format(
+            path,
+            format!(
+                "the WAV file ends at frame {} of the {frames} its header declares (truncated)",
+                i / nch
+            ),
+        ),
+        e => SignalError::format(path, format!("sample {}: {e}", i / nch)),
+    };
     match spec.sample_format {
         hound::SampleFormat::Int => {
             let scale = 1.0 / (1u64 << (spec.bits_per_sample - 1)) as f64;

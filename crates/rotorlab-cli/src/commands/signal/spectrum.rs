@@ -191,8 +191,14 @@ pub fn spectrum(a: SpectrumArgs, ctx: &Context) -> Result<(), Failure> {
                     .map_err(|_| anyhow!("--sidebands: count '{c}' is not a whole number"))?,
                 None => 3,
             };
-            let (m, w) =
-                s.sidebands_checked(hz("--sidebands", p[0])?, hz("--sidebands", p[1])?, count, 3);
+            let (fc, fm) = (hz("--sidebands", p[0])?, hz("--sidebands", p[1])?);
+            if !(fc > 0.0 && fm > 0.0) {
+                return Err(anyhow!(
+                    "--sidebands: the carrier ({fc} Hz) and the spacing ({fm} Hz) in '{t}' must both be above 0 Hz"
+                )
+                .into());
+            }
+            let (m, w) = s.sidebands_checked(fc, fm, count, 3);
             warnings.extend(w);
             m
         }
@@ -200,7 +206,23 @@ pub fn spectrum(a: SpectrumArgs, ctx: &Context) -> Result<(), Failure> {
     let band = match &a.band {
         None => None,
         Some(b) => {
-            let (lo, hi) = hz_range("--band", b)?;
+            let (lo, mut hi) = hz_range("--band", b)?;
+            let nyquist = s.frequency_hz.last().copied().unwrap_or(0.0);
+            if lo >= nyquist {
+                return Err(anyhow!(
+                    "--band: its low edge {lo} Hz is at or above the spectrum's highest frequency {nyquist} Hz (half the sample rate)"
+                )
+                .into());
+            }
+            if hi > nyquist {
+                warnings.push(rotorlab_core::Warning::new(
+                    "band_clipped",
+                    format!(
+                        "--band: its high edge {hi} Hz is above the spectrum's highest frequency {nyquist} Hz (half the sample rate); the band ends there"
+                    ),
+                ));
+                hi = nyquist;
+            }
             Some(BandOut {
                 low_hz: lo,
                 high_hz: hi,
