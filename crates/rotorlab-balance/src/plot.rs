@@ -49,6 +49,7 @@ pub fn construction_chart(r: &BalanceResult, i: usize) -> Chart {
         )),
     )
     .with_size(640, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::OutsideRight);
     let mut lim: f64 = 0.0;
     let mut first: Option<(f64, f64)> = None;
@@ -104,6 +105,7 @@ pub fn corrections_chart(r: &BalanceResult) -> Chart {
         )),
     )
     .with_size(640, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::OutsideRight);
     let mut lim: f64 = 0.0;
     for (k, w) in r.corrections.iter().enumerate() {

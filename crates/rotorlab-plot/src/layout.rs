@@ -271,6 +271,36 @@ fn legend_size(chart: &Chart) -> Option<(f64, f64)> {
 /// Lays out a chart whose cell's top-left corner is `(ox, oy)`; `auto_outside` puts
 /// an automatic legend outside the plot area.
 pub(crate) fn layout(chart: &Chart, ox: f64, oy: f64, auto_outside: bool) -> Layout {
+    let l = layout_once(chart, ox, oy, auto_outside);
+    let linear = chart.x.scale == Scale::Linear && chart.y.scale == Scale::Linear;
+    if !chart.equal_aspect || !linear {
+        return l;
+    }
+    // widen the range of the axis with more px per unit until both have the same; the tick
+    // labels of the new range may move the plot edge by a few px, so repeat a few times
+    let mut c = chart.clone();
+    let mut l = l;
+    for _ in 0..6 {
+        let (sx, sy) = (
+            l.plot.w() / (l.x.hi - l.x.lo),
+            l.plot.h() / (l.y.hi - l.y.lo),
+        );
+        if !(sx.is_finite() && sy.is_finite() && sx > 0.0 && sy > 0.0)
+            || (sx - sy).abs() <= 1e-4 * sx.max(sy)
+        {
+            break;
+        }
+        let s = sx.min(sy);
+        let (xm, ym) = (0.5 * (l.x.lo + l.x.hi), 0.5 * (l.y.lo + l.y.hi));
+        let (hx, hy) = (0.5 * l.plot.w() / s, 0.5 * l.plot.h() / s);
+        c.x.range = Some((xm - hx, xm + hx));
+        c.y.range = Some((ym - hy, ym + hy));
+        l = layout_once(&c, ox, oy, auto_outside);
+    }
+    l
+}
+
+fn layout_once(chart: &Chart, ox: f64, oy: f64, auto_outside: bool) -> Layout {
     let (w, h) = (f64::from(chart.width), f64::from(chart.height));
     let cell = Rect {
         x0: ox,
@@ -407,5 +437,51 @@ pub(crate) fn layout(chart: &Chart, ox: f64, oy: f64, auto_outside: bool) -> Lay
         legend_outside,
         colorbar,
         has_data,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Axis, Series};
+
+    /// A polar chart with its legend outside: without `equal_aspect` the plot area is taller
+    /// than wide and a 45° vector is drawn at another angle (QA: 120° corrections drawn at
+    /// 112°); with it one unit is the same px length on both axes (to 1e-3) and the vector is
+    /// at 45° (0.05°).
+    #[test]
+    fn equal_aspect_draws_true_angles() {
+        let chart = |equal: bool| {
+            let c = Chart::new(
+                "polar",
+                Axis::linear("in phase (µm)"),
+                Axis::linear("quadrature (µm)"),
+            )
+            .with_size(640, 640)
+            .with_legend(LegendPosition::OutsideRight)
+            .with_series(
+                Series::new(vec![(0.0, 0.0), (7.0, 7.0)]).named("a long probe name, node 12"),
+            );
+            let mut c = if equal { c.with_equal_aspect() } else { c };
+            c.x = c.x.clone().with_range(-10.0, 10.0);
+            c.y = c.y.clone().with_range(-10.0, 10.0);
+            c
+        };
+        let angle = |l: &Layout| {
+            let (x0, y0) = (l.x.px(0.0).unwrap(), l.y.px(0.0).unwrap());
+            let (x1, y1) = (l.x.px(7.0).unwrap(), l.y.px(7.0).unwrap());
+            (y0 - y1).atan2(x1 - x0).to_degrees()
+        };
+        let l = layout(&chart(false), 0.0, 0.0, false);
+        assert!((angle(&l) - 45.0).abs() > 1.0, "{}", angle(&l));
+        let l = layout(&chart(true), 0.0, 0.0, false);
+        let (sx, sy) = (
+            l.plot.w() / (l.x.hi - l.x.lo),
+            l.plot.h() / (l.y.hi - l.y.lo),
+        );
+        assert!((sx - sy).abs() <= 1e-3 * sx, "{sx} {sy}");
+        assert!((angle(&l) - 45.0).abs() < 0.05, "{}", angle(&l));
+        // the data range is widened, never narrowed
+        assert!(l.x.lo <= -10.0 && l.x.hi >= 10.0 && l.y.lo <= -10.0 && l.y.hi >= 10.0);
     }
 }

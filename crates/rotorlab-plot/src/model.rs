@@ -26,6 +26,9 @@ pub struct Chart {
     pub colorbar: Option<ColorBar>,
     /// A heat map (grid of coloured cells) drawn under the series, with its colour bar.
     pub heatmap: Option<HeatMap>,
+    /// Draw one data unit as the same number of px on both (linear) axes, widening the range
+    /// of one of them as needed: polar plots and orbits, whose angles must be true.
+    pub equal_aspect: bool,
 }
 
 impl Default for Chart {
@@ -41,6 +44,7 @@ impl Default for Chart {
             legend: LegendPosition::Auto,
             colorbar: None,
             heatmap: None,
+            equal_aspect: false,
         }
     }
 }
@@ -72,6 +76,12 @@ impl Chart {
     /// Appends an annotation.
     pub fn with_annotation(mut self, annotation: Annotation) -> Chart {
         self.annotations.push(annotation);
+        self
+    }
+
+    /// One data unit is the same length on both axes (see [`Chart::equal_aspect`]).
+    pub fn with_equal_aspect(mut self) -> Chart {
+        self.equal_aspect = true;
         self
     }
 

@@ -94,6 +94,7 @@ pub fn polar_chart(r: &UnbalanceResult) -> Chart {
         Axis::linear(format!("Quadrature; lag grows clockwise (µm {conv})")),
     )
     .with_size(640, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::OutsideRight);
     for (k, p) in r.probes.iter().enumerate() {
         let c = palette(k);
@@ -150,6 +151,7 @@ pub fn orbit_chart(r: &UnbalanceResult, k: usize) -> Chart {
         Axis::linear("y (µm, 0-pk)"),
     )
     .with_size(640, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::OutsideRight);
     for (j, nr) in r.nodes.iter().enumerate().take(8) {
         let (Some(x), Some(y)) = (nr.x.get(k), nr.y.get(k)) else {

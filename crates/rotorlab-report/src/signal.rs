@@ -145,6 +145,7 @@ pub fn polar_chart(
         )),
     )
     .with_size(640, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::OutsideRight);
     let mut lim: f64 = 0.0;
     for (i, o) in orders.iter().enumerate() {

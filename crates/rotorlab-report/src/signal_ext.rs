@@ -35,6 +35,7 @@ pub fn orbit_chart(r: &OrbitAnalysis, title: &str, revs: usize) -> Chart {
         Axis::linear(format!("y, vertical ({u})")),
     )
     .with_size(680, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::OutsideRight);
     let mut lim: f64 = 0.0;
     let raw = &r.raw;
