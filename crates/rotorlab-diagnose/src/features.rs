@@ -199,10 +199,12 @@ pub struct Subsync {
 pub struct PhaseVector {
     /// order
     pub order: f64,
-    /// amplitude, in the analysis units and convention
+    /// amplitude, in the analysis units and convention (displacement for shaft probes,
+    /// velocity for casing transducers)
     pub amplitude: f64,
-    /// phase lag, deg [0, 360): from the keyphasor mark if `referenced`, else from the start of
-    /// the record (comparable between channels of one file)
+    /// phase lag of that same quantity, deg [0, 360) (an accelerometer's is its velocity's:
+    /// the acceleration's lag + 90°): from the keyphasor mark if `referenced`, else from the
+    /// start of the record (comparable between channels of one file)
     pub phase_lag_deg: f64,
     /// scatter of the phase over blocks of the record after removing a linear drift, deg
     /// (a steady vector: a few degrees)
@@ -640,7 +642,25 @@ pub fn from_signal(sig: &Signal, setup: &RecordSetup) -> Result<RecordFeatures> 
     let revs = sig.duration_s() * setup.speed_hz;
     if revs >= 16.0 {
         match phase_vectors(sig, setup, f.measured_1x_hz, &f.spectrum) {
-            Ok(v) => f.vectors = v,
+            Ok(mut v) => {
+                // the phase of the quantity the amplitude is in (velocity for casing
+                // transducers, as `motion_spectra` converts): integrating adds 90° of lag,
+                // differentiating removes it (QA: an accelerometer's 1X read mm/s RMS with the
+                // acceleration's phase, 90° off in a balance job)
+                let shift = if shaft {
+                    0.0
+                } else {
+                    match kind {
+                        Kind::Acceleration | Kind::Other => 90.0,
+                        Kind::Velocity => 0.0,
+                        _ => -90.0,
+                    }
+                };
+                for p in &mut v {
+                    p.phase_lag_deg = (p.phase_lag_deg + shift).rem_euclid(360.0);
+                }
+                f.vectors = v
+            }
             Err(e) => f.warnings.push(Warning::new(
                 "no_phase",
                 format!("{}: no 1X/2X vectors: {e}", setup.label),
@@ -1391,6 +1411,37 @@ mod tests {
         assert!((v2.phase_lag_deg - 100.0).abs() < 1.0, "{v2:?}");
         assert!(v1.scatter_deg < 0.1 && v2.scatter_deg < 0.1);
         assert!(!v1.referenced);
+    }
+
+    /// The vectors of an accelerometer are its velocity's, like its amplitudes (QA: the phase
+    /// was the acceleration's, 90° off): the acceleration of x = D cos(Ωt − 40°) +
+    /// 0.5 D cos(2Ωt − 100°) gives velocity lags 40° − 90° = 310° and 100° − 90° = 10°
+    /// (differentiation leads by 90° at every order), and the 1X amplitude ΩD/√2 mm/s RMS.
+    #[test]
+    fn accelerometer_vectors_are_velocity_vectors() {
+        let fs = 5000.0;
+        let fr = 25.0;
+        let w = 2.0 * PI * fr;
+        let d = 1e-4; // m
+        let x: Vec<f64> = (0..100_000)
+            .map(|i| {
+                let t = i as f64 / fs;
+                let th = w * t;
+                -w * w * d * (th - 40f64.to_radians()).cos()
+                    - 4.0 * w * w * 0.5 * d * (2.0 * th - 100f64.to_radians()).cos()
+            })
+            .collect();
+        let sig = Signal::new("a", x, fs, EngUnit::parse("m/s^2").unwrap()).unwrap();
+        let f = from_signal(&sig, &setup(fr)).unwrap();
+        let (v1, v2) = (f.vector(1.0).unwrap(), f.vector(2.0).unwrap());
+        assert!((v1.phase_lag_deg - 310.0).abs() < 0.5, "{v1:?}");
+        assert!((v2.phase_lag_deg - 10.0).abs() < 1.0, "{v2:?}");
+        let want = w * d * 1e3 / 2f64.sqrt();
+        assert!(
+            (v1.amplitude / want - 1.0).abs() < 5e-3,
+            "{} vs {want}",
+            v1.amplitude
+        );
     }
 
     /// Subsynchronous component: a 0.45X line of 0.3 × 1X is found with ratio 0.450 ± 0.002

@@ -227,9 +227,11 @@ pub fn text(d: &Diagnosis) -> String {
             for v in &f.vectors {
                 let _ = writeln!(
                     s,
-                    "    {}X vector: {:.3} at {:.1} deg lag ({}), scatter {:.1} deg",
+                    "    {}X vector: {:.3} {} {} at {:.1} deg lag ({}), scatter {:.1} deg",
                     v.order,
                     v.amplitude,
+                    f.units,
+                    f.amplitude_convention,
                     v.phase_lag_deg,
                     if v.referenced {
                         "keyphasor"
