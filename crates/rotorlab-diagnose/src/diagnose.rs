@@ -575,16 +575,35 @@ fn significance(
     let shaft = p.sensor == Sensor::Proximity;
     let mut best: Option<(f64, String)> = None;
     for a in assessments.iter().filter(|a| a.point == p.name) {
-        if let (Some(v), true) = (a.value, a.boundaries.len() >= 2) {
-            let (ab, bc) = (a.boundaries[0], a.boundaries[1]);
-            let g = ramp(v, 0.5 * ab, bc);
-            let t = format!(
-                "{:.3} {} against {} A/B {:.3}, B/C {:.3} (significance {:.2})",
-                v, a.units, a.standard, ab, bc, g
-            );
-            if best.as_ref().is_none_or(|b| g > b.0) {
-                best = Some((g, t));
+        let graded = match (a.value, a.boundaries.as_slice()) {
+            (Some(v), [ab, bc, ..]) => {
+                let g = ramp(v, 0.5 * ab, *bc);
+                Some((
+                    g,
+                    format!(
+                        "{:.3} {} against {} A/B {:.3}, B/C {:.3} (significance {:.2})",
+                        v, a.units, a.standard, ab, bc, g
+                    ),
+                ))
             }
+            // a single acceptance limit (API): significant from half of it, fully at it (QA:
+            // 30 µm over API 617's 25.4 µm read significance 0.02 from ISO 7919-3 alone)
+            (Some(v), [limit]) => {
+                let g = ramp(v, 0.5 * limit, *limit);
+                Some((
+                    g,
+                    format!(
+                        "{:.3} {} against the {} limit {:.3} (significance {:.2})",
+                        v, a.units, a.standard, limit, g
+                    ),
+                ))
+            }
+            _ => None,
+        };
+        if let Some((g, t)) = graded
+            && best.as_ref().is_none_or(|b| g > b.0)
+        {
+            best = Some((g, t));
         }
     }
     if best.is_none() {

@@ -1178,3 +1178,52 @@ length = "2.0 m"
     );
     ranks_first(&r, "belt");
 }
+
+/// Unbalance above an API limit but in ISO 7919-3 zone A (QA): a compressor (MCS 10 500 rpm,
+/// API 617 A_vl = 25.4 µm pk-pk) at 7000 rpm with a pure forward 1X of 30 µm pk-pk (ISO A/B
+/// 57.4 µm there). The level's significance now counts the API limit (from half of it, fully
+/// at it): unbalance ranks first with the API limit in its evidence; it was ruled out at 0.06
+/// on the ISO curve alone.
+#[test]
+fn unbalance_above_an_api_limit_is_significant() {
+    let d = dir("api_unbalance");
+    let (x1, y1) = forward(1.0, 15.0, 40.0);
+    let f = record(
+        &d,
+        "u.csv",
+        8000.0,
+        4.0,
+        7000.0,
+        &[ch("x", "um", vec![x1], 0.05), ch("y", "um", vec![y1], 0.05)],
+        false,
+        71,
+    );
+    let head = r#"
+[machine]
+name = "K-1"
+type = "compressor"
+power = "1 MW"
+max_continuous_speed = "10500 rpm"
+support = "rigid"
+[[bearings]]
+name = "bearing 1"
+type = "tilting_pad"
+"#;
+    let r = run(&d, &prox_case(head, &[(f, 7000.0, None, false)]));
+    assert!(
+        r.severity
+            .iter()
+            .any(|a| a.standard.starts_with("API 617") && a.zone == "above_limit"),
+        "{:#?}",
+        r.severity
+    );
+    ranks_first(&r, "unbalance");
+    assert!(
+        r.faults[0]
+            .evidence
+            .iter()
+            .any(|e| e.contains("API 617 limit")),
+        "{:?}",
+        r.faults[0].evidence
+    );
+}
