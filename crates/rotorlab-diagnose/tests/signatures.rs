@@ -1227,3 +1227,50 @@ type = "tilting_pad"
         r.faults[0].evidence
     );
 }
+
+/// A speed set through a critical of amplification factor ≈ 2.6 (QA: a 1X that peaks at 1.4×
+/// the larger end of the set, with a 111° phase shift, scored 0.00): nine proximity records at
+/// 0.80 … 1.25 × the critical (3000 rpm) with the 1-DOF unbalance response
+/// |X| ∝ r²/√((1 − r²)² + (2ζr)²), lag atan2(2ζr, 1 − r²), ζ = 0.19. The peak is 1.4× the
+/// 1.25× end and the lag shifts by > 90°; the level at the last record is past ISO 7919-3's
+/// B/C (so the significance is 1): resonance is found (≥ 0.6) with the phase shift in its
+/// evidence.
+#[test]
+fn resonance_through_a_speed_set_with_a_moderate_peak() {
+    let d = dir("resonance_set");
+    let (zeta, nc) = (0.19f64, 3000.0f64);
+    let mut recs = Vec::new();
+    for (k, &r) in [0.80f64, 0.86, 0.92, 0.97, 1.0, 1.04, 1.10, 1.17, 1.25]
+        .iter()
+        .enumerate()
+    {
+        let amp = 90.0 * r * r / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+        let lag = (2.0 * zeta * r).atan2(1.0 - r * r).to_degrees();
+        let (x1, y1) = forward(1.0, 0.5 * amp, lag);
+        let rpm = r * nc;
+        let f = record(
+            &d,
+            &format!("r{k}.csv"),
+            4000.0,
+            6.0,
+            rpm,
+            &[ch("x", "um", vec![x1], 0.2), ch("y", "um", vec![y1], 0.2)],
+            true,
+            80 + k as u64,
+        );
+        recs.push((f, rpm, None, true));
+    }
+    let r = run(&d, &prox_case(TURBO_PLAIN, &recs));
+    let res = r
+        .faults
+        .iter()
+        .find(|f| f.fault == "resonance")
+        .unwrap_or_else(|| panic!("no resonance: {:#?}", r.faults));
+    assert!(res.confidence >= 0.6, "{res:#?}");
+    assert!(
+        res.evidence
+            .iter()
+            .any(|e| e.contains("phase lag shifting")),
+        "{res:#?}"
+    );
+}

@@ -4,12 +4,18 @@
 //! phase, and over a speed change the amplitude peaks while the phase shifts by about 90°.
 //!
 //! Primary: a known natural frequency within 15 % of 1X or 2X (strength 1 − separation/15 %), or
-//! over a speed set a 1X amplitude peak inside the set (1 with a phase shift ≥ 60° across it,
-//! 0.6 without phases) — times the significance of the level. Support: a directional response
+//! over a speed set a 1X amplitude peak inside the set of at least 1.2× the larger end of the
+//! set (graded to 2×: c from 0 to 1; strength 0.6 + 0.4c with a phase shift ≥ 60° across it,
+//! 0.4c with less, 0.6c without phases) — times the significance of the level. Support: a directional response
 //! (V/H ≥ 3 or ≤ ⅓), H–V phase near 0° or 180°. Not assessed without natural frequencies or a
 //! speed set.
 
 use super::{Evidence, Outcome, Rule, Scorer, fold_deg, significance};
+
+/// A 1X peak inside a speed set counts from this multiple of the larger end of the set.
+pub const MIN_PEAK_RATIO: f64 = 1.2;
+/// … and fully from this one.
+pub const FULL_PEAK_RATIO: f64 = 2.0;
 
 /// The resonance rule.
 #[derive(Debug, Clone, Copy)]
@@ -76,17 +82,27 @@ impl Rule for Resonance {
             }
             let (lo, hi) = (v[0], v[v.len() - 1]);
             let peak = v[k];
-            if peak.1 < 2.0 * lo.1.max(hi.1) {
+            // how clearly the 1X peaks inside the set: from 1.2× the larger end (above a
+            // critical the response levels off rather than falling back, so an API-relevant
+            // AF of 2.5–3.5 often leaves only 1.3–1.5×; QA) to 2× (fully)
+            let ratio = peak.1 / lo.1.max(hi.1).max(1e-30);
+            if ratio < MIN_PEAK_RATIO {
                 continue;
             }
+            let clear =
+                ((ratio - MIN_PEAK_RATIO) / (FULL_PEAK_RATIO - MIN_PEAK_RATIO)).clamp(0.0, 1.0);
             let phase = match (lo.2, hi.2) {
                 (Some(a), Some(b)) => Some(fold_deg(b - a)),
                 _ => None,
             };
+            // the phase shift through the peak is the resonance's signature
             let (st, ph) = match phase {
-                Some(d) if d >= 60.0 => (1.0, format!(", phase lag shifting {d:.0}° across it")),
-                Some(d) => (0.4, format!(", but the phase shifts only {d:.0}°")),
-                None => (0.6, " (no phase to check the shift)".to_string()),
+                Some(d) if d >= 60.0 => (
+                    0.6 + 0.4 * clear,
+                    format!(", phase lag shifting {d:.0}° across it"),
+                ),
+                Some(d) => (0.4 * clear, format!(", but the phase shifts only {d:.0}°")),
+                None => (0.6 * clear, " (no phase to check the shift)".to_string()),
             };
             if st > best.0 {
                 best = (
