@@ -31,6 +31,9 @@ pub struct StaticCouple {
     pub couple_moment_g_mm2: Option<f64>,
     /// centre of mass used for `moment_about_center_g_mm2`, m
     pub center_of_mass_m: Option<f64>,
+    /// `center_of_mass_m` is the midpoint of the two planes, assumed because neither the job
+    /// (`machine.center_of_mass`) nor a model gave one
+    pub center_of_mass_assumed: bool,
     /// |W₁(z₁ − z_c) + W₂(z₂ − z_c)|, g·mm²
     pub moment_about_center_g_mm2: Option<f64>,
 }
@@ -50,6 +53,7 @@ pub fn static_couple(
         (Some(a), Some(b)) => Some(a - b),
         _ => None,
     };
+    let assumed = zc.is_none() && z1.is_some() && z2.is_some();
     let zc = zc.or(match (z1, z2) {
         (Some(a), Some(b)) => Some(0.5 * (a + b)),
         _ => None,
@@ -65,6 +69,7 @@ pub fn static_couple(
         couple_angle_deg: conv.weight_angle(c),
         couple_moment_g_mm2: lever.map(|l| (c * l).norm() * G_MM * 1e3),
         center_of_mass_m: zc,
+        center_of_mass_assumed: assumed,
         moment_about_center_g_mm2: mc,
     }
 }

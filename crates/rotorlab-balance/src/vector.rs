@@ -352,6 +352,10 @@ pub fn vib_symbol(field: &str, sym: &str) -> Result<(VibQuantity, f64)> {
         // an accelerometer's g (a sensor never reads a mass)
         return Ok((VibQuantity::Acceleration, G_N));
     }
+    if sym.eq_ignore_ascii_case("ips") {
+        // inches per second, as `signal` reads it (QA)
+        return Ok((VibQuantity::Velocity, 0.0254));
+    }
     for (q, vq) in [
         (Quantity::Length, VibQuantity::Displacement),
         (Quantity::Velocity, VibQuantity::Velocity),
@@ -364,7 +368,7 @@ pub fn vib_symbol(field: &str, sym: &str) -> Result<(VibQuantity, f64)> {
     Err(BalanceError::invalid(
         field,
         format!(
-            "'{sym}' is not a vibration unit (displacement um, mil, mm; velocity mm/s, in/s; acceleration m/s^2, g)"
+            "'{sym}' is not a vibration unit (displacement um, mil, mm; velocity mm/s, in/s, ips; acceleration m/s^2, g)"
         ),
     ))
 }
@@ -618,6 +622,9 @@ mod tests {
         assert!((u.to_si(50.0) - 25e-6).abs() < 1e-18);
         let u = parse_vib_unit("s", "mil pk-pk").unwrap();
         assert!((u.to_si(1.0) - 12.7e-6).abs() < 1e-18);
+        // ips is in/s
+        let (q, f) = vib_symbol("s", "ips").unwrap();
+        assert_eq!((q, f), (VibQuantity::Velocity, 0.0254));
         let v = parse_vib_unit("s", "mm/s rms").unwrap();
         assert_eq!(v.quantity, VibQuantity::Velocity);
         assert!((v.to_si(1.0) - 1e-3 * 2f64.sqrt()).abs() < 1e-15);

@@ -194,10 +194,11 @@ fn unbalance_options(a: &Args, model: &RotorModel) -> Result<UnbalanceOptions, F
 
 pub fn print_table(r: &UnbalanceResult, opts: &UnbalanceOptions) {
     let conv = opts.amplitude.as_str();
+    let n = r.speeds_rpm.len();
     println!(
-        "Unbalance response of {}: {} speeds from {:.1} to {:.1} rpm",
+        "Unbalance response of {}: {n} speed{} from {:.1} to {:.1} rpm",
         r.model,
-        r.speeds_rpm.len(),
+        if n == 1 { "" } else { "s" },
         r.speeds_rpm.first().copied().unwrap_or(0.0),
         r.speeds_rpm.last().copied().unwrap_or(0.0)
     );
