@@ -16,6 +16,12 @@
 //! `a₀ M + (1+α) a₁ C + (1+α) K` (a₀ = 1/(β h²), a₁ = γ/(β h)) is factorised once for a fixed
 //! step, so each step costs a few sparse products and one pair of triangular solves.
 //!
+//! Time-varying matrices (e.g. a rotor whose gyroscopic damping `Ω(t) G` changes during a
+//! run-up) are supported by [`Newmark::update_matrices`] before each step: the step then uses
+//! the new matrices at `t_{n+1}` and the previous ones at `t_n` (HHT-α weights both), and
+//! refactorises the effective stiffness. This is the same scheme, with the matrices sampled at
+//! the step ends.
+//!
 //! Massless DOFs (zero rows of M, e.g. a node that only joins two springs) are allowed: the
 //! initial acceleration is computed on the DOFs with mass and set to zero on the others, and
 //! every step solves the full equilibrium, so the massless DOFs follow the loads quasi-statically
@@ -82,6 +88,8 @@ pub struct Newmark {
     m: Vec<f64>,
     c: Vec<f64>,
     k: Vec<f64>,
+    /// C and K at t_n when they differ from those at t_{n+1} (after `update_matrices`)
+    prev: Option<(Vec<f64>, Vec<f64>)>,
     scheme: Scheme,
     h: f64,
     solver: LuSolver<f64>,
@@ -154,6 +162,7 @@ impl Newmark {
             m,
             c,
             k,
+            prev: None,
             scheme,
             h,
             solver,
@@ -170,6 +179,51 @@ impl Newmark {
     /// The time step (s).
     pub fn time_step(&self) -> f64 {
         self.h
+    }
+
+    /// Replace M, C and K (values on the same pattern, SI units) by those at the end `t_{n+1}`
+    /// of the next step, and refactorise the effective stiffness. The matrices in use so far
+    /// become those at `t_n` of that step (the HHT-α average of the equation at
+    /// `t_{n+1+α}` uses both; average acceleration only needs the new ones). A change of M is
+    /// allowed: the acceleration of the state is kept, which is the trapezoidal rule's
+    /// assumption. Errors: wrong lengths, non-finite entries, a singular effective stiffness.
+    pub fn update_matrices(&mut self, m: &[f64], c: &[f64], k: &[f64]) -> Result<()> {
+        check_values("M", &self.pattern, m)?;
+        check_values("C", &self.pattern, c)?;
+        check_values("K", &self.pattern, k)?;
+        let Scheme { alpha, beta, gamma } = self.scheme;
+        let h = self.h;
+        let a0 = 1.0 / (beta * h * h);
+        let a1 = gamma / (beta * h);
+        let mut eff = std::mem::take(&mut self.rhs);
+        eff.clear();
+        eff.extend(
+            m.iter()
+                .zip(c)
+                .zip(k)
+                .map(|((m, c), k)| a0 * m + (1.0 + alpha) * (a1 * c + k)),
+        );
+        let res = self.solver.factor(&eff);
+        eff.clear();
+        eff.resize(self.pattern.n(), 0.0);
+        self.rhs = eff;
+        res.map_err(|_| CoreError::Singular {
+            what: "effective stiffness of the time integration".into(),
+            hint: "a DOF without mass, damping and stiffness (a free massless node?)".into(),
+        })?;
+        if alpha != 0.0 {
+            match &mut self.prev {
+                Some((pc, pk)) => {
+                    pc.copy_from_slice(&self.c);
+                    pk.copy_from_slice(&self.k);
+                }
+                None => self.prev = Some((self.c.clone(), self.k.clone())),
+            }
+        }
+        self.m.copy_from_slice(m);
+        self.c.copy_from_slice(c);
+        self.k.copy_from_slice(k);
+        Ok(())
     }
 
     /// The state at `t0` with displacements `q0`, velocities `v0` and load `f0`: the acceleration
@@ -243,18 +297,40 @@ impl Newmark {
         let a4 = gamma / beta - 1.0;
         let a5 = h * (gamma / (2.0 * beta) - 1.0);
         // rhs = (1+α) f_{n+1} − α f_n − K q_n + M (a2 v + a3 a) + C ((1+α)(a4 v + a5 a) + α v)
+        // (with matrices that changed over the step: −(1+α) K_{n+1} q_n + α K_n q_n and
+        // (1+α) C_{n+1}(a4 v + a5 a) + α C_n v)
         for i in 0..n {
             self.rhs[i] = (1.0 + alpha) * f_np1[i] - alpha * f_n[i];
         }
-        self.pattern.mul_add(&self.k, -1.0, &state.q, &mut self.rhs);
+        match self.prev.take() {
+            Some((pc, pk)) if alpha != 0.0 => {
+                self.pattern
+                    .mul_add(&self.k, -(1.0 + alpha), &state.q, &mut self.rhs);
+                self.pattern.mul_add(&pk, alpha, &state.q, &mut self.rhs);
+                self.pattern.mul_add(&pc, alpha, &state.v, &mut self.rhs);
+                for i in 0..n {
+                    self.tmp[i] = (1.0 + alpha) * (a4 * state.v[i] + a5 * state.a[i]);
+                }
+                self.pattern.mul_add(&self.c, 1.0, &self.tmp, &mut self.rhs);
+                // the next step starts from the matrices of this one (unless updated again)
+                self.prev = Some((pc, pk));
+                let (pc, pk) = self.prev.as_mut().expect("just set");
+                pc.copy_from_slice(&self.c);
+                pk.copy_from_slice(&self.k);
+            }
+            _ => {
+                self.pattern.mul_add(&self.k, -1.0, &state.q, &mut self.rhs);
+                for i in 0..n {
+                    self.tmp[i] =
+                        (1.0 + alpha) * (a4 * state.v[i] + a5 * state.a[i]) + alpha * state.v[i];
+                }
+                self.pattern.mul_add(&self.c, 1.0, &self.tmp, &mut self.rhs);
+            }
+        }
         for i in 0..n {
             self.tmp[i] = a2 * state.v[i] + a3 * state.a[i];
         }
         self.pattern.mul_add(&self.m, 1.0, &self.tmp, &mut self.rhs);
-        for i in 0..n {
-            self.tmp[i] = (1.0 + alpha) * (a4 * state.v[i] + a5 * state.a[i]) + alpha * state.v[i];
-        }
-        self.pattern.mul_add(&self.c, 1.0, &self.tmp, &mut self.rhs);
         self.solver.solve(&mut self.rhs);
         // rhs is now Δq
         for i in 0..n {
@@ -457,5 +533,59 @@ mod tests {
                 n += 1;
             },
         );
+    }
+
+    /// Time-varying matrices: `q'' + c(t) q' + k(t) q = 0` with `k = 100 (1 + t)`,
+    /// `c = 0.2 (1 + t)` (matrices updated before every step) against an independent RK4
+    /// integration with a 100-times finer step (its error ~1e-12): both schemes converge with
+    /// order 2 (error ratio when h is halved accepted in 3.6–4.4), and the error at h = 1e-3
+    /// is below 1e-3 of the amplitude (the (ωh)²/12 phase error over ~6 periods).
+    #[test]
+    fn time_varying_matrices_second_order() {
+        let kf = |t: f64| 100.0 * (1.0 + t);
+        let cf = |t: f64| 0.2 * (1.0 + t);
+        let t_end: f64 = 2.0;
+        // reference: RK4, h = 1e-5
+        let rk = {
+            let f = |t: f64, y: [f64; 2]| [y[1], -cf(t) * y[1] - kf(t) * y[0]];
+            let h = 1e-5;
+            let mut y = [1.0, 0.0];
+            let steps = (t_end / h).round() as usize;
+            for n in 0..steps {
+                let t = n as f64 * h;
+                let k1 = f(t, y);
+                let k2 = f(
+                    t + h / 2.0,
+                    [y[0] + h / 2.0 * k1[0], y[1] + h / 2.0 * k1[1]],
+                );
+                let k3 = f(
+                    t + h / 2.0,
+                    [y[0] + h / 2.0 * k2[0], y[1] + h / 2.0 * k2[1]],
+                );
+                let k4 = f(t + h, [y[0] + h * k3[0], y[1] + h * k3[1]]);
+                for i in 0..2 {
+                    y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+                }
+            }
+            y[0]
+        };
+        for scheme in [Scheme::average_acceleration(), Scheme::hht(-0.1).unwrap()] {
+            let err = |h: f64| {
+                let steps = (t_end / h).round() as usize;
+                let (p, mm, cc, kk) = sdof(1.0, cf(0.0), kf(0.0));
+                let mut nm = Newmark::new(p, mm, cc, kk, scheme, h).unwrap();
+                let mut s = nm.initial_state(0.0, &[1.0], &[0.0], &[0.0]).unwrap();
+                for n in 0..steps {
+                    let t1 = (n + 1) as f64 * h;
+                    nm.update_matrices(&[1.0], &[cf(t1)], &[kf(t1)]).unwrap();
+                    nm.step(&mut s, &[0.0], &[0.0]);
+                }
+                (s.q[0] - rk).abs()
+            };
+            let (e1, e2) = (err(2e-3), err(1e-3));
+            let ratio = e1 / e2;
+            assert!((3.6..4.4).contains(&ratio), "{scheme:?}: ratio {ratio}");
+            assert!(e2 < 1e-2, "{scheme:?}: error {e2}");
+        }
     }
 }

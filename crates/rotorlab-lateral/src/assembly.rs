@@ -387,6 +387,21 @@ impl Assembly {
         !self.dynamic.is_empty()
     }
 
+    /// The value slots (pattern order, sorted) that [`Assembly::at_speed`] changes besides the
+    /// speed-proportional terms `Ω G` and `Ω K_c`: those of connections with speed- or
+    /// frequency-dependent coefficients. Off these slots, `M`, `C` and `K` at any speed equal
+    /// `m0`, `c0` and `k0 + Ω kc`.
+    pub fn speed_dependent_slots(&self) -> Vec<usize> {
+        let mut v: Vec<usize> = self
+            .dynamic
+            .iter()
+            .flat_map(|d| d.stamp.slots.iter().flatten().copied())
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
     /// True if any connection's coefficients depend on the whirl frequency.
     pub fn frequency_dependent(&self) -> bool {
         self.dynamic.iter().any(|d| d.whirl)

@@ -10,6 +10,7 @@ pub mod shape;
 pub mod solve;
 pub mod stability;
 pub mod statics;
+pub mod transient;
 pub mod ucs;
 pub mod unstable;
 pub mod whirl;
