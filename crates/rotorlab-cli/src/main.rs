@@ -55,6 +55,8 @@ enum Command {
     Demo(commands::demo::Args),
     /// Torsional vibration of a drive train: modes, interference check, forced and transient torques
     Torsion(commands::torsion::Args),
+    /// Transient (time-domain) lateral response: start-up at constant speed, run-up/coast-down through criticals
+    Transient(commands::transient::Args),
     /// Measured signals: spectra, PSD, order tracking, Bode, cascade, filters, integration, orbits,
     /// full spectrum, envelope, kurtogram, CWT, Poincaré, chaos, trends
     Signal(commands::signal::Args),
@@ -125,6 +127,7 @@ fn main() -> ExitCode {
         Command::Linear(a) => commands::linear::run(a, &ctx),
         Command::Demo(a) => commands::demo::run(a, &ctx),
         Command::Torsion(a) => commands::torsion::run(a, &ctx),
+        Command::Transient(a) => commands::transient::run(a, &ctx),
         Command::Signal(a) => commands::signal::run(a, &ctx),
         Command::Diagnose(a) => commands::diagnose::run(a, &ctx),
     };

@@ -15,5 +15,6 @@ pub mod signal_ext;
 pub mod signal_trend;
 pub mod stability;
 pub mod torsion;
+pub mod transient;
 
 pub use rotorlab_plot::{Chart, Figure, PlotError, render_figure_svg, render_svg};

@@ -17,5 +17,6 @@ pub mod signal_ext;
 pub mod stability;
 pub mod statics;
 pub mod torsion;
+pub mod transient;
 pub mod ucs;
 pub mod unbalance;

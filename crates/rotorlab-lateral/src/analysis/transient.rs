@@ -627,6 +627,194 @@ impl Reduced {
     }
 }
 
+/// K_sym⁻¹ f of every load (K at the reference speed, symmetric part); `None` when K is
+/// singular.
+fn static_shapes(
+    asm: &Assembly,
+    kv: &[f64],
+    loads: &[Vec<f64>],
+) -> Result<Option<Vec<Vec<f64>>>, LateralError> {
+    if loads.is_empty() {
+        return Ok(Some(Vec::new()));
+    }
+    let p = &asm.pattern;
+    let mut ks = kv.to_vec();
+    for (i, j, s) in p.entries() {
+        let t = p.slot(j, i).map(|s2| kv[s2]).unwrap_or(0.0);
+        ks[s] = 0.5 * (kv[s] + t);
+    }
+    let mut lu =
+        LuSolver::<f64>::new(p.clone()).map_err(|e| LateralError::analysis("static shapes", e))?;
+    if lu.factor(&ks).is_err() {
+        return Ok(None);
+    }
+    let mut out = Vec::with_capacity(loads.len());
+    for f in loads {
+        let mut x = f.clone();
+        lu.solve(&mut x);
+        if x.iter().all(|v| v.is_finite()) {
+            out.push(x);
+        }
+    }
+    Ok(Some(out))
+}
+
+impl Reduced {
+    /// The basis of the lowest `k` undamped modes (mass-normalised columns of `shapes`) and
+    /// the static shapes, M-orthonormalised (Gram–Schmidt, twice); the projected constant
+    /// matrices.
+    fn new(
+        asm: &Assembly,
+        shapes: &faer::Mat<f64>,
+        k: usize,
+        statics: Option<&[Vec<f64>]>,
+        mv: &[f64],
+    ) -> Reduced {
+        let n = asm.ndof;
+        let p = &asm.pattern;
+        let mut cols: Vec<Vec<f64>> = (0..k)
+            .map(|j| (0..n).map(|i| shapes[(i, j)]).collect())
+            .collect();
+        let mdot = |a: &[f64], b: &[f64]| {
+            let mut t = vec![0.0; n];
+            p.mul_add(mv, 1.0, b, &mut t);
+            a.iter().zip(&t).map(|(x, y)| x * y).sum::<f64>()
+        };
+        if k < n {
+            for f in statics.unwrap_or(&[]) {
+                let mut f = f.clone();
+                let norm0 = mdot(&f, &f).sqrt();
+                if !(norm0.is_finite() && norm0 > 0.0) {
+                    continue;
+                }
+                for _pass in 0..2 {
+                    for c in &cols {
+                        let d = mdot(c, &f);
+                        for (x, y) in f.iter_mut().zip(c) {
+                            *x -= d * y;
+                        }
+                    }
+                }
+                let nr = mdot(&f, &f).sqrt();
+                if nr > 1e-6 * norm0 {
+                    f.iter_mut().for_each(|x| *x /= nr);
+                    cols.push(f);
+                }
+            }
+        }
+        let mut red = Reduced {
+            r: cols.len(),
+            n,
+            phi: cols.concat(),
+            m0: Vec::new(),
+            c0: Vec::new(),
+            k0: Vec::new(),
+            g: Vec::new(),
+            kc: Vec::new(),
+            dyn_slots: {
+                let dynamic = asm.speed_dependent_slots();
+                p.entries()
+                    .filter(|e| dynamic.binary_search(&e.2).is_ok())
+                    .collect()
+            },
+        };
+        red.m0 = red.project(p, &asm.m0);
+        red.c0 = red.project(p, &asm.c0);
+        red.k0 = red.project(p, &asm.k0);
+        red.g = red.project(p, &asm.g);
+        red.kc = red.project(p, &asm.kc);
+        red
+    }
+
+    /// Reduced M, C + ΩG and K + ΩK_c + Ω'G (row-major r×r) at speed `w`, acceleration `acc`.
+    #[allow(clippy::too_many_arguments)]
+    fn at(
+        &self,
+        asm: &Assembly,
+        model: &RotorModel,
+        w: f64,
+        acc: f64,
+        mats: &mut Matrices,
+        mr: &mut Vec<f64>,
+        cr: &mut Vec<f64>,
+        kr: &mut Vec<f64>,
+    ) -> Result<(), LateralError> {
+        mr.clone_from(&self.m0);
+        cr.clear();
+        cr.extend(self.c0.iter().zip(&self.g).map(|(c, g)| c + w * g));
+        kr.clear();
+        kr.extend(
+            self.k0
+                .iter()
+                .zip(&self.kc)
+                .zip(&self.g)
+                .map(|((k, kc), g)| k + w * kc + acc * g),
+        );
+        if asm.speed_dependent() {
+            let sm = asm.at_speed(model, w)?;
+            for x in sm.warnings {
+                if !x.is_repeated_in(&mats.warnings) {
+                    mats.warnings.push(x);
+                }
+            }
+            self.add_slots(|s| sm.m[s] - asm.m0[s], mr);
+            self.add_slots(|s| sm.c[s] - asm.c0[s], cr);
+            self.add_slots(|s| sm.k[s] - asm.k0[s] - w * asm.kc[s], kr);
+        }
+        Ok(())
+    }
+}
+
+/// Largest difference of the reduced model's steady unbalance response (x and y at the output
+/// DOFs) from the full model's `full` at `speeds`, relative to the largest full amplitude.
+#[allow(clippy::too_many_arguments)]
+fn truncation_error(
+    red: &Reduced,
+    asm: &Assembly,
+    model: &RotorModel,
+    ub: &[Unbalance],
+    dofs: &[usize],
+    speeds: &[f64],
+    full: &super::response::UnbalanceResult,
+    mats: &mut Matrices,
+) -> Result<Option<f64>, LateralError> {
+    let (r, n) = (red.r, red.n);
+    let (mut mr, mut cr, mut kr) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut worst, mut scale) = (0.0f64, 0.0f64);
+    let i = c64::new(0.0, 1.0);
+    for (si, &w) in speeds.iter().enumerate() {
+        red.at(asm, model, w, 0.0, mats, &mut mr, &mut cr, &mut kr)?;
+        let mut a: Vec<c64> = (0..r * r)
+            .map(|ij| c64::new(kr[ij] - w * w * mr[ij], w * cr[ij]))
+            .collect();
+        let mut b = vec![c64::new(0.0, 0.0); r];
+        for u in ub {
+            let fa = c64::from_polar(u.magnitude * w * w, u.angle);
+            let d = model.dof(u.node);
+            for (j, bj) in b.iter_mut().enumerate() {
+                *bj += red.phi[j * n + d] * fa - i * fa * red.phi[j * n + d + 1];
+            }
+        }
+        if !solve_dense_c(r, &mut a, &mut b) {
+            continue;
+        }
+        for (jn, &d) in dofs.iter().enumerate() {
+            for c in 0..2 {
+                let xr: c64 = (0..r).map(|j| b[j] * red.phi[j * n + d + c]).sum();
+                let xf = if c == 0 {
+                    full.nodes[jn].x[si]
+                } else {
+                    full.nodes[jn].y[si]
+                };
+                let xf = c64::new(xf[0], xf[1]);
+                worst = worst.max((xr - xf).norm());
+                scale = scale.max(xf.norm());
+            }
+        }
+    }
+    Ok((scale > 0.0).then(|| worst / scale))
+}
+
 /// Transient response of `model` (see the module documentation).
 pub fn transient(
     model: &RotorModel,
@@ -700,15 +888,19 @@ fn run(
             format!("{k} modes asked for, the model has {n} DOFs: all are used"),
         ));
     }
-    let w_hi = match order {
-        Order::Full => omega
-            .iter()
-            .copied()
-            .filter(|w| *w <= w_cut)
-            .fold(0.0, f64::max),
-        Order::Modal(_) => omega[n_modes - 1],
-    }
-    .max(w_max);
+    // the highest frequency that matters: the speed, or the highest mode up to the cut-off
+    // (modes above it stay in a modal basis for their quasi-static contribution, integrated
+    // stably but not resolved in time)
+    let w_hi = omega
+        .iter()
+        .copied()
+        .take(match order {
+            Order::Modal(_) => n_modes,
+            Order::Full => n,
+        })
+        .filter(|w| *w <= w_cut)
+        .fold(0.0, f64::max)
+        .max(w_max);
     if w_hi.is_nan() || w_hi <= 0.0 {
         return Err(LateralError::invalid(
             "dt",
@@ -825,6 +1017,7 @@ fn run(
     };
     let mut modal_truncation_error = None;
     let mut basis_vectors = None;
+    let mut n_modes_used = n_modes;
     let mut diverged = false;
     let ub = &opts.unbalances;
     match order {
@@ -915,10 +1108,7 @@ fn run(
             }
         }
         Order::Modal(_) => {
-            // basis: modes, then static shapes of the forcing, M-orthonormalised
-            let mut cols: Vec<Vec<f64>> = (0..n_modes)
-                .map(|j| (0..n).map(|i| shapes[(i, j)]).collect())
-                .collect();
+            // static loads whose shapes augment the modes
             let mut loads: Vec<Vec<f64>> = Vec::new();
             for u in ub {
                 for c in 0..2 {
@@ -935,79 +1125,74 @@ fn run(
                 asm.pattern.mul_add(&kv, 1.0, d, &mut f);
                 loads.push(f);
             }
-            if !loads.is_empty() && n_modes < n {
-                let ks: Vec<f64> = {
-                    // symmetric part of K at the reference speed on the pattern
-                    let p = &asm.pattern;
-                    let mut v = kv.clone();
-                    for (i, j, s) in p.entries() {
-                        let t = p.slot(j, i).map(|s2| kv[s2]).unwrap_or(0.0);
-                        v[s] = 0.5 * (kv[s] + t);
-                    }
-                    v
-                };
-                let mut lu = LuSolver::<f64>::new(asm.pattern.clone())
-                    .map_err(|e| LateralError::analysis("static shapes", e))?;
-                if lu.factor(&ks).is_ok() {
-                    let mnorm = |a: &[f64], b: &[f64]| {
-                        let mut t = vec![0.0; n];
-                        asm.pattern.mul_add(&mv, 1.0, b, &mut t);
-                        a.iter().zip(&t).map(|(x, y)| x * y).sum::<f64>()
-                    };
-                    for mut f in loads {
-                        lu.solve(&mut f);
-                        let norm0 = mnorm(&f, &f).sqrt();
-                        if !(norm0.is_finite() && norm0 > 0.0) {
-                            continue;
-                        }
-                        for _pass in 0..2 {
-                            for c in &cols {
-                                let p = mnorm(c, &f);
-                                for (x, y) in f.iter_mut().zip(c) {
-                                    *x -= p * y;
-                                }
-                            }
-                        }
-                        let nr = mnorm(&f, &f).sqrt();
-                        if nr > 1e-6 * norm0 {
-                            f.iter_mut().for_each(|x| *x /= nr);
-                            cols.push(f);
-                        }
-                    }
-                } else {
-                    warnings.push(Warning::new(
-                        "no_static_shapes",
-                        "the stiffness is singular (a free rotor?): the modal basis has no static shapes of the forcing",
-                    ));
-                }
+            let static_shapes = static_shapes(&asm, &kv, &loads)?;
+            if static_shapes.is_none() && !loads.is_empty() {
+                warnings.push(Warning::new(
+                    "no_static_shapes",
+                    "the stiffness is singular (a free rotor?): the modal basis has no static shapes of the forcing",
+                ));
             }
-            let r = cols.len();
-            basis_vectors = Some(r);
-            let phi: Vec<f64> = cols.concat();
-            let p = &asm.pattern;
-            let mut red = Reduced {
-                r,
-                n,
-                phi,
-                m0: Vec::new(),
-                c0: Vec::new(),
-                k0: Vec::new(),
-                g: Vec::new(),
-                kc: Vec::new(),
-                dyn_slots: asm
-                    .speed_dependent_slots()
-                    .into_iter()
-                    .map(|s| {
-                        let (i, j, _) = p.entries().find(|e| e.2 == s).expect("slot");
-                        (i, j, s)
-                    })
-                    .collect(),
+            // the steady response of the full model at up to 40 speeds, for the truncation check
+            let check_speeds: Vec<f64> = {
+                let lo = w0.min(w1);
+                if ramp {
+                    (0..40)
+                        .map(|i| lo + (w_max - lo) * (i as f64 + 0.5) / 40.0)
+                        .collect()
+                } else {
+                    vec![w0]
+                }
             };
-            red.m0 = red.project(p, &asm.m0);
-            red.c0 = red.project(p, &asm.c0);
-            red.k0 = red.project(p, &asm.k0);
-            red.g = red.project(p, &asm.g);
-            red.kc = red.project(p, &asm.kc);
+            let full_steady = if ub.iter().any(|u| u.magnitude > 0.0) && w_max > 0.0 {
+                unbalance_response(
+                    model,
+                    &check_speeds,
+                    &UnbalanceOptions {
+                        unbalances: ub.clone(),
+                        nodes: Some(nodes.clone()),
+                        parallel: true,
+                        skip_stability_check: true,
+                        ..Default::default()
+                    },
+                )
+                .ok()
+            } else {
+                None
+            };
+            // the default basis grows (doubling the modes) until the truncation error is 1% or
+            // less; a given number of modes is used as it is
+            let mut k_modes = n_modes;
+            let red = loop {
+                let red = Reduced::new(&asm, &shapes, k_modes, static_shapes.as_deref(), &mv);
+                let err = full_steady.as_ref().and_then(|f| {
+                    truncation_error(&red, &asm, model, ub, &dofs, &check_speeds, f, &mut mats)
+                        .transpose()
+                });
+                let err = err.transpose()?;
+                modal_truncation_error = err;
+                let auto = matches!(order, Order::Modal(0));
+                match err {
+                    Some(e) if auto && e > 0.01 && k_modes < n => {
+                        k_modes = (2 * k_modes).min(n);
+                    }
+                    _ => break red,
+                }
+            };
+            n_modes_used = k_modes;
+            if let Some(e) = modal_truncation_error
+                && e > 0.02
+            {
+                warnings.push(Warning::new(
+                    "modal_truncation",
+                    format!(
+                        "the {}-vector modal basis reproduces the steady unbalance response at the output nodes only to {:.1}% of its peak; use more --modes (or --modes full)",
+                        red.r,
+                        100.0 * e
+                    ),
+                ));
+            }
+            let r = red.r;
+            basis_vectors = Some(r);
             let dense = Pattern::new(r, (0..r).flat_map(|i| (0..r).map(move |j| (i, j))));
             // pattern slots of a dense pattern: map (i, j) → slot
             let slot: Vec<usize> = (0..r * r)
@@ -1020,8 +1205,6 @@ fn run(
                     out[slot[ij]] = *v;
                 }
             };
-            // reduced matrices at (w, acc): row-major
-            let speed_dep = asm.speed_dependent();
             let reduced_at = |w: f64,
                               acc: f64,
                               mats: &mut Matrices,
@@ -1029,29 +1212,7 @@ fn run(
                               cr: &mut Vec<f64>,
                               kr: &mut Vec<f64>|
              -> Result<(), LateralError> {
-                mr.clone_from(&red.m0);
-                cr.clear();
-                cr.extend(red.c0.iter().zip(&red.g).map(|(c, g)| c + w * g));
-                kr.clear();
-                kr.extend(
-                    red.k0
-                        .iter()
-                        .zip(&red.kc)
-                        .zip(&red.g)
-                        .map(|((k, kc), g)| k + w * kc + acc * g),
-                );
-                if speed_dep {
-                    let sm = asm.at_speed(model, w)?;
-                    for x in sm.warnings {
-                        if !x.is_repeated_in(&mats.warnings) {
-                            mats.warnings.push(x);
-                        }
-                    }
-                    red.add_slots(|s| sm.m[s] - asm.m0[s], mr);
-                    red.add_slots(|s| sm.c[s] - asm.c0[s], cr);
-                    red.add_slots(|s| sm.k[s] - asm.k0[s] - w * asm.kc[s], kr);
-                }
-                Ok(())
+                red.at(&asm, model, w, acc, mats, mr, cr, kr)
             };
             let (mut mr, mut cr, mut kr) = (Vec::new(), Vec::new(), Vec::new());
             let (mut mp, mut cp, mut kp) = (Vec::new(), Vec::new(), Vec::new());
@@ -1087,7 +1248,7 @@ fn run(
                 if let Some(d) = &opts.initial_displacement {
                     // Φᵀ M d (Φ is M-orthonormal)
                     let mut md = vec![0.0; n];
-                    p.mul_add(&mv, 1.0, d, &mut md);
+                    asm.pattern.mul_add(&mv, 1.0, d, &mut md);
                     for j in 0..r {
                         eta0[j] = red.phi[j * n..(j + 1) * n]
                             .iter()
@@ -1177,77 +1338,6 @@ fn run(
                     expand(&st, &mut qf, &mut vf);
                     if let Some(o) = observe.as_mut() {
                         o(t1, &qf, &vf);
-                    }
-                }
-            }
-            // truncation check: reduced vs full steady unbalance response at up to 40 speeds
-            if ub.iter().any(|u| u.magnitude > 0.0) && w_max > 0.0 {
-                let k_speeds = 40usize;
-                let lo = w0.min(w1);
-                let sp: Vec<f64> = if ramp {
-                    (0..k_speeds)
-                        .map(|i| lo + (w_max - lo) * (i as f64 + 0.5) / k_speeds as f64)
-                        .collect()
-                } else {
-                    vec![w0]
-                };
-                let full = unbalance_response(
-                    model,
-                    &sp,
-                    &UnbalanceOptions {
-                        unbalances: ub.clone(),
-                        nodes: Some(nodes.clone()),
-                        parallel: true,
-                        skip_stability_check: true,
-                        ..Default::default()
-                    },
-                );
-                if let Ok(full) = full {
-                    let mut worst: f64 = 0.0;
-                    let mut scale: f64 = 0.0;
-                    for (si, &w) in sp.iter().enumerate() {
-                        reduced_at(w, 0.0, &mut mats, &mut mr, &mut cr, &mut kr)?;
-                        let mut a: Vec<c64> = (0..r * r)
-                            .map(|ij| c64::new(kr[ij] - w * w * mr[ij], w * cr[ij]))
-                            .collect();
-                        let mut b = vec![c64::new(0.0, 0.0); r];
-                        let i = c64::new(0.0, 1.0);
-                        for u in ub {
-                            let fa = c64::from_polar(u.magnitude * w * w, u.angle);
-                            let d = model.dof(u.node);
-                            for j in 0..r {
-                                b[j] += red.phi[j * n + d] * fa - i * fa * red.phi[j * n + d + 1];
-                            }
-                        }
-                        if !solve_dense_c(r, &mut a, &mut b) {
-                            continue;
-                        }
-                        for (jn, &d) in dofs.iter().enumerate() {
-                            for c in 0..2 {
-                                let xr: c64 = (0..r).map(|j| b[j] * red.phi[j * n + d + c]).sum();
-                                let xf = if c == 0 {
-                                    full.nodes[jn].x[si]
-                                } else {
-                                    full.nodes[jn].y[si]
-                                };
-                                let xf = c64::new(xf[0], xf[1]);
-                                worst = worst.max((xr - xf).norm());
-                                scale = scale.max(xf.norm());
-                            }
-                        }
-                    }
-                    if scale > 0.0 {
-                        let e = worst / scale;
-                        modal_truncation_error = Some(e);
-                        if e > 0.02 {
-                            warnings.push(Warning::new(
-                                "modal_truncation",
-                                format!(
-                                    "the {r}-vector modal basis reproduces the steady unbalance response at the output nodes only to {:.1}% of its peak; use more --modes (or --modes full)",
-                                    100.0 * e
-                                ),
-                            ));
-                        }
                     }
                 }
             }
@@ -1347,7 +1437,7 @@ fn run(
             Order::Full => "full".into(),
             Order::Modal(_) => "modal".into(),
         },
-        modes: matches!(order, Order::Modal(_)).then_some(n_modes),
+        modes: matches!(order, Order::Modal(_)).then_some(n_modes_used),
         basis_vectors,
         highest_mode_hz: rad_s_to_hz(w_hi),
         modal_truncation_error,
