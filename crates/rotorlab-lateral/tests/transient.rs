@@ -259,3 +259,150 @@ fn undamped_energy_is_conserved() {
         assert!(r.nodes[0].summary.max_radius_m > 0.0);
     }
 }
+
+/// Largest deviation of a transient result's output nodes from a ROSS record (fields
+/// `node{n}_x_m`, `node{n}_y_m` at `time_s`), relative to the largest reference |x|, |y|.
+fn ross_error(
+    rec: &serde_json::Value,
+    t: &rotorlab_lateral::analysis::transient::TransientResult,
+) -> f64 {
+    let (mut worst, mut scale) = (0.0f64, 0.0f64);
+    for (k, tt) in rec["time_s"].as_array().unwrap().iter().enumerate() {
+        let tt = tt.as_f64().unwrap();
+        let i = t.time_s.partition_point(|x| *x < tt - 1e-9);
+        assert!(
+            (t.time_s[i] - tt).abs() < 1e-9,
+            "sample times {} vs {tt}",
+            t.time_s[i]
+        );
+        for n in &t.nodes {
+            for (v, c) in [(&n.x_m, "x"), (&n.y_m, "y")] {
+                let want = rec[format!("node{}_{c}_m", n.node)][k].as_f64().unwrap();
+                worst = worst.max((v[i] - want).abs());
+                scale = scale.max(want.abs());
+            }
+        }
+    }
+    worst / scale
+}
+
+/// Test 3: ROSS 3.1 on Friswell 5.9.1 (testdata/transient/ross_friswell.json, script
+/// tools/transient/ross_friswell.py), unbalance 1e-4 kg·m at node 2, from rest, x and y of
+/// nodes 2 and 4.
+/// - Constant 2500 rpm, 0.3 s: ROSS integrates with scipy's lsim (the exact solution for the
+///   piecewise-linear sampled force, an independent method). rotorlab with h = 1e-5 s (10 times
+///   finer than the samples; Newmark's phase error (ωh)²/12 ≈ 6e-5 per radian at the highest
+///   excited mode): measured 7e-5 of the peak, accepted 2e-3.
+/// - Run-up 0 → 4000 rpm in 1 s, h = 1e-4 s as ROSS, against ROSS's Newmark on the same step
+///   with its `Ksdt` replaced by G (`run_up_kst_g`: the same equation): full order and the
+///   default modal basis; Newmark against Newmark on one step, accepted 2e-3 of the peak.
+///   Against ROSS's own `Ksdt` (`run_up`: one-sided and of the opposite sign,
+///   docs/transient.md) the difference is 2.2% of the peak; the test checks that it stays
+///   between 1% and 4% (the Ω'-term's size here: ROSS with and without its Ksdt differ by 0.8%).
+#[test]
+fn friswell_against_ross() {
+    let model = rotorlab_lateral::load_model(&repo("examples/friswell_5_9_1.toml")).unwrap();
+    let r = json("testdata/transient/ross_friswell.json");
+    let u = vec![Unbalance {
+        node: 2,
+        magnitude: 1e-4,
+        angle: 0.0,
+    }];
+    let c = &r["constant"];
+    let opts = TransientOptions {
+        profile: SpeedProfile::Constant {
+            speed: c["speed_rad_s"].as_f64().unwrap(),
+        },
+        duration: 0.3,
+        time_step: Some(1e-5),
+        unbalances: u.clone(),
+        nodes: vec![2, 4],
+        max_samples: usize::MAX,
+        ..Default::default()
+    };
+    let e = ross_error(c, &transient(&model, &opts).unwrap());
+    eprintln!("constant speed: {e:.2e}");
+    assert!(e < 2e-3, "constant: {e}");
+    let ru = &r["run_up_kst_g"];
+    for order in [Order::Full, Order::ModalAuto] {
+        let opts = TransientOptions {
+            profile: SpeedProfile::Ramp {
+                from: 0.0,
+                to: ru["to_rad_s"].as_f64().unwrap(),
+            },
+            duration: 1.0,
+            time_step: Some(1e-4),
+            unbalances: u.clone(),
+            nodes: vec![2, 4],
+            order: Some(order),
+            max_samples: usize::MAX,
+            ..Default::default()
+        };
+        let t = transient(&model, &opts).unwrap();
+        let e = ross_error(ru, &t);
+        eprintln!(
+            "run-up {order:?} ({:?} modes, {:?} vectors): {e:.2e}",
+            t.modes, t.basis_vectors
+        );
+        assert!(e < 2e-3, "run-up {order:?}: {e}");
+        if order == Order::Full {
+            let e = ross_error(&r["run_up"], &t);
+            eprintln!("run-up against ROSS's own Ksdt: {e:.2e}");
+            assert!((0.01..0.04).contains(&e), "against ROSS's Ksdt: {e}");
+        }
+    }
+}
+
+/// Gravity: a run with gravity and no unbalance starts from the static deflection and stays
+/// there (constant speed, full and modal order; a run-up in modal order). The deflection is
+/// checked against the static analysis (`static_analysis`, its own assembly of the weight and
+/// its own solve): accepted 1e-9 of the sag (round-off) at constant speed. In the run-up
+/// (0 → 300 rad/s in 0.2 s) the speed changes only the gyroscopic terms, which a static
+/// deflection does not excite (q' = 0), but the angular-acceleration term Ω' G q_static acts as
+/// a force of relative size Ω' I_p / k_bending ≈ 1e-3; measured 2.9e-4, accepted 2e-3.
+#[test]
+fn gravity_starts_from_and_keeps_the_static_deflection() {
+    use rotorlab_lateral::analysis::statics::{StaticOptions, static_analysis};
+    let model = damped_rotor(true, true);
+    let st = static_analysis(&model, &StaticOptions::default()).unwrap();
+    let sag = st.nodes[5].y_m;
+    assert!(sag < 0.0);
+    for (profile, order, tol) in [
+        (SpeedProfile::Constant { speed: 300.0 }, Order::Full, 1e-9),
+        (
+            SpeedProfile::Constant { speed: 300.0 },
+            Order::Modal(6),
+            1e-9,
+        ),
+        (
+            SpeedProfile::Ramp {
+                from: 0.0,
+                to: 300.0,
+            },
+            Order::ModalAuto,
+            2e-3,
+        ),
+    ] {
+        let opts = TransientOptions {
+            profile,
+            duration: 0.2,
+            gravity: true,
+            nodes: vec![5],
+            order: Some(order),
+            ..Default::default()
+        };
+        let r = transient(&model, &opts).unwrap();
+        let n = &r.nodes[0];
+        let dev = n
+            .y_m
+            .iter()
+            .zip(&n.x_m)
+            .map(|(y, x)| (y - sag).abs().max((x - st.nodes[5].x_m).abs()))
+            .fold(0.0f64, f64::max);
+        eprintln!(
+            "{profile:?} {order:?}: sag {sag:.4e} m, deviation {:.2e}",
+            dev / sag.abs()
+        );
+        assert!(dev < tol * sag.abs(), "{order:?}: {dev}");
+    }
+}

@@ -78,6 +78,9 @@ pub enum Order {
     Full,
     /// this many lowest undamped modes plus the static shapes of the forcing
     Modal(usize),
+    /// the modes up to 3 max(highest speed, first natural frequency) (at least 4) plus the
+    /// static shapes, the modes doubled until the truncation check is within 1%
+    ModalAuto,
 }
 
 /// Options of a transient run.
@@ -851,7 +854,7 @@ fn run(
     let ramp = matches!(profile, SpeedProfile::Ramp { .. }) && w0 != w1;
     let order = opts
         .order
-        .unwrap_or(if ramp { Order::Modal(0) } else { Order::Full });
+        .unwrap_or(if ramp { Order::ModalAuto } else { Order::Full });
     let mut warnings: Vec<Warning> = Vec::new();
     if asm.frequency_dependent() {
         warnings.push(Warning::new(
@@ -877,7 +880,7 @@ fn run(
     let w_cut = 3.0 * w_max.max(w1st);
     let n_modes = match order {
         Order::Full => 0,
-        Order::Modal(0) => omega.iter().filter(|w| **w <= w_cut).count().max(4).min(n),
+        Order::ModalAuto => omega.iter().filter(|w| **w <= w_cut).count().max(4).min(n),
         Order::Modal(k) => k.min(n),
     };
     if let Order::Modal(k) = order
@@ -895,7 +898,7 @@ fn run(
         .iter()
         .copied()
         .take(match order {
-            Order::Modal(_) => n_modes,
+            Order::Modal(_) | Order::ModalAuto => n_modes,
             Order::Full => n,
         })
         .filter(|w| *w <= w_cut)
@@ -1107,7 +1110,7 @@ fn run(
                 }
             }
         }
-        Order::Modal(_) => {
+        Order::Modal(_) | Order::ModalAuto => {
             // static loads whose shapes augment the modes
             let mut loads: Vec<Vec<f64>> = Vec::new();
             for u in ub {
@@ -1170,7 +1173,7 @@ fn run(
                 });
                 let err = err.transpose()?;
                 modal_truncation_error = err;
-                let auto = matches!(order, Order::Modal(0));
+                let auto = matches!(order, Order::ModalAuto);
                 match err {
                     Some(e) if auto && e > 0.01 && k_modes < n => {
                         k_modes = (2 * k_modes).min(n);
@@ -1435,9 +1438,9 @@ fn run(
         output_stride: stride,
         order: match order {
             Order::Full => "full".into(),
-            Order::Modal(_) => "modal".into(),
+            Order::Modal(_) | Order::ModalAuto => "modal".into(),
         },
-        modes: matches!(order, Order::Modal(_)).then_some(n_modes_used),
+        modes: matches!(order, Order::Modal(_) | Order::ModalAuto).then_some(n_modes_used),
         basis_vectors,
         highest_mode_hz: rad_s_to_hz(w_hi),
         modal_truncation_error,
