@@ -28,10 +28,12 @@ fn damped_rotor(gyro: bool, damped: bool) -> rotorlab_lateral::RotorModel {
 /// Test 1: Constant speed, damped rotor: after the start transient has decayed (about 15 time
 /// constants of the least damped mode), the 1X content of the last revolution equals the
 /// frequency-domain unbalance response (complex amplitude at the disk and a bearing node).
-/// Tolerance: 200 steps per revolution give Newmark's frequency warping (Ωh)²/12 = 8e-5 of the
+/// Tolerance: 200 steps per revolution (not a whole number, so that the revolution windows
+/// of the 1X analysis fall between samples) give Newmark's frequency warping (Ωh)²/12 = 8e-5 of the
 /// excitation frequency in the dynamic stiffness; near the speed used (between the first and
 /// second critical) that changes the response by < 1e-3; accepted 1e-3 relative amplitude
-/// and 0.1° phase.
+/// and 0.1° phase. Measured 4.6e-4, and 1.14e-4 with half the step (the ratio 4.0 of the
+/// (Ωh)² warping).
 #[test]
 fn constant_speed_steady_state_equals_unbalance_response() {
     let model = damped_rotor(true, true);
@@ -45,7 +47,8 @@ fn constant_speed_steady_state_equals_unbalance_response() {
     let opts = TransientOptions {
         profile: SpeedProfile::Constant { speed: w },
         duration: 600.0 * rev,
-        time_step: Some(rev / 200.0),
+        // not a whole number of steps per revolution: the 1X analysis clips its windows
+        time_step: Some(rev / 200.37),
         unbalances: u.clone(),
         nodes: vec![5, 8],
         ..Default::default()

@@ -430,22 +430,27 @@ struct Revolutions {
     last_pkpk: Vec<Option<(f64, f64)>>,
 }
 
-/// ∫ over [θa, θb] of g(θ) e^{−iθ}, g piecewise linear on the samples (trapezoid on the
-/// clipped intervals; the samples cover [θa, θb]).
-fn one_x(s: &[(f64, f64, f64)], th_a: f64, th_b: f64, comp: usize, mean: f64) -> c64 {
+/// Over [θa, θb] (covered by the samples), with x piecewise linear between samples and the
+/// trapezoid rule on the intervals clipped to the window: (∫x dθ, ∫x e^{−iθ} dθ, ∫e^{−iθ} dθ)
+/// (the last is ≈ 0 over a whole revolution; with it the mean is removed by the same rule).
+fn one_x(s: &[(f64, f64, f64)], th_a: f64, th_b: f64, comp: usize) -> (f64, c64, c64) {
     let val = |p: &(f64, f64, f64)| if comp == 0 { p.1 } else { p.2 };
-    let mut acc = c64::new(0.0, 0.0);
+    let (mut i0, mut i1, mut ie) = (0.0, c64::new(0.0, 0.0), c64::new(0.0, 0.0));
     for w in s.windows(2) {
         let (t0, t1) = (w[0].0, w[1].0);
         let (lo, hi) = (t0.max(th_a), t1.min(th_b));
         if hi <= lo || t1 <= t0 {
             continue;
         }
-        let interp = |t: f64| val(&w[0]) + (val(&w[1]) - val(&w[0])) * (t - t0) / (t1 - t0) - mean;
-        let g = |t: f64| c64::from_polar(interp(t), -t);
-        acc += (g(lo) + g(hi)) * (0.5 * (hi - lo));
+        let x = |t: f64| val(&w[0]) + (val(&w[1]) - val(&w[0])) * (t - t0) / (t1 - t0);
+        let half = 0.5 * (hi - lo);
+        let (xa, xb) = (x(lo), x(hi));
+        let (ea, eb) = (c64::from_polar(1.0, -lo), c64::from_polar(1.0, -hi));
+        i0 += (xa + xb) * half;
+        i1 += (ea * xa + eb * xb) * half;
+        ie += (ea + eb) * half;
     }
-    acc
+    (i0, i1, ie)
 }
 
 impl Revolutions {
@@ -484,11 +489,12 @@ impl Revolutions {
             for (j, b) in self.buf.iter().enumerate() {
                 let inside: Vec<&(f64, f64, f64)> =
                     b.iter().filter(|p| p.0 >= th_a && p.0 <= th_end).collect();
-                let n = inside.len().max(1) as f64;
-                let mx = inside.iter().map(|p| p.1).sum::<f64>() / n;
-                let my = inside.iter().map(|p| p.2).sum::<f64>() / n;
-                let cx = one_x(b, th_a, th_end, 0, mx) / PI;
-                let cy = one_x(b, th_a, th_end, 1, my) / PI;
+                // 1X: (1/π) ∫ (x − x̄) e^{−iθ} dθ over the revolution, x = Re(X e^{iθ})
+                let coef = |comp: usize| {
+                    let (i0, i1, ie) = one_x(b, th_a, th_end, comp);
+                    (i1 - ie * (i0 / (th_end - th_a))) / PI
+                };
+                let (cx, cy) = (coef(0), coef(1));
                 // conj: x = Re(X e^{iθ}), ∫ x e^{−iθ} = π X
                 let e = &mut self.env[j];
                 e.speed_rpm.push(rad_s_to_rpm(w_mid));
@@ -509,15 +515,16 @@ impl Revolutions {
                 self.last_pkpk[j] = Some((range(|p| p.1), range(|p| p.2)));
             }
             self.k += 1;
-            // keep the last sample (start of the next revolution's first interval)
+            // keep the last two samples: the interval across the boundary starts the next
+            // revolution
             for b in self.buf.iter_mut() {
-                let last = *b.last().expect("sample");
-                b.clear();
-                b.push(last);
+                let keep = b.len().saturating_sub(2);
+                b.drain(..keep);
             }
-            let lt = *self.t_buf.last().expect("sample");
-            self.t_buf.clear();
-            self.t_buf.push(lt);
+            let keep = self.t_buf.len().saturating_sub(2);
+            self.t_buf.drain(..keep);
+            // a step longer than a revolution (a coarse --dt): skip to the current one
+            self.k = self.k.max((th / (2.0 * PI)).floor() as usize);
         }
     }
 }
