@@ -8,7 +8,7 @@
 //!
 //! Run: `cargo bench -p rotorlab-lateral --bench lateral` (add `-- --dense500` to also check the
 //! 500-element rotor against a dense solve, which takes about a minute). `-- --only
-//! unbalance,frf` runs only the named parts (`modal`, `campbell`, `unbalance`, `frf`; the dense
+//! unbalance,frf` runs only the named parts (`modal`, `campbell`, `unbalance`, `frf`, `transient`; the dense
 //! check needs `modal` and `campbell`), e.g. under `perf record`.
 
 use rotorlab_lateral::analysis::campbell::{CampbellOptions, campbell};
@@ -18,6 +18,7 @@ use rotorlab_lateral::analysis::response::{
     Probe, Unbalance, UnbalanceOptions, unbalance_response,
 };
 use rotorlab_lateral::analysis::solve::Method;
+use rotorlab_lateral::analysis::transient::{Order, SpeedProfile, TransientOptions, transient};
 use rotorlab_lateral::native::parse;
 use std::time::{Duration, Instant};
 
@@ -165,6 +166,56 @@ fn main() {
             println!(
                 "      FRF, 2 inputs x 4 outputs, 1000 frequencies: {:>8.1} ms",
                 t_frf.as_secs_f64() * 1e3
+            );
+        }
+        // transient: start-up at 3000 rpm for 1 s (full order, factorised once) and a run-up
+        // 0 → 6000 rpm in 2 s (default modal basis, and full order refactorised every step)
+        if run("transient") && n == 100 {
+            let base = TransientOptions {
+                unbalances: uopts.unbalances.clone(),
+                nodes: vec![nodes / 2],
+                ..Default::default()
+            };
+            let c = TransientOptions {
+                profile: SpeedProfile::Constant { speed: 314.159 },
+                duration: 1.0,
+                ..base.clone()
+            };
+            let (t_c, rc) = time(3, || transient(&model, &c).expect("transient"));
+            println!(
+                "      transient, constant 3000 rpm, 1 s: {:>8.1} ms ({} steps, {:.1} us/step, {} order)",
+                t_c.as_secs_f64() * 1e3,
+                rc.steps,
+                t_c.as_secs_f64() * 1e6 / rc.steps as f64,
+                rc.order
+            );
+            let mut radius = Vec::new();
+            for order in [Order::ModalAuto, Order::Full] {
+                let ru = TransientOptions {
+                    profile: SpeedProfile::Ramp {
+                        from: 0.0,
+                        to: 628.319,
+                    },
+                    duration: 2.0,
+                    order: Some(order),
+                    ..base.clone()
+                };
+                let (t_r, rr) = time(3, || transient(&model, &ru).expect("transient"));
+                println!(
+                    "      transient, run-up 0-6000 rpm, 2 s, {order:?}: {:>8.1} ms ({} steps, {:.1} us/step, basis {:?}, truncation {:?})",
+                    t_r.as_secs_f64() * 1e3,
+                    rr.steps,
+                    t_r.as_secs_f64() * 1e6 / rr.steps as f64,
+                    rr.basis_vectors,
+                    rr.modal_truncation_error
+                );
+                radius.push(rr.nodes[0].summary.max_radius_m);
+            }
+            println!(
+                "        largest orbit radius at mid-span: modal {:.6e} m, full {:.6e} m (difference {:.2e})",
+                radius[0],
+                radius[1],
+                (radius[0] - radius[1]).abs() / radius[1]
             );
         }
         // agreement with a full dense solve (every root of the 2n-state problem)

@@ -49,14 +49,17 @@ pub enum SpeedProfile {
     /// constant speed Ω, rad/s
     Constant {
         /// rad/s
+        #[serde(rename = "speed_rad_s")]
         speed: f64,
     },
     /// linear ramp from `from` at t = 0 to `to` at the end of the run (rad/s); a run-up when
     /// `to > from`, a coast-down when `to < from`
     Ramp {
         /// rad/s
+        #[serde(rename = "from_rad_s")]
         from: f64,
         /// rad/s
+        #[serde(rename = "to_rad_s")]
         to: f64,
     },
 }
