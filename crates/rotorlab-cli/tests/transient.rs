@@ -270,3 +270,59 @@ fn hht_option() {
     let (a, b) = (get("newmark"), get("hht:-0.05"));
     assert!((a / b - 1.0).abs() < 5e-3, "{a} vs {b}");
 }
+
+/// `--rub`: the contact statistics in the JSON and the table; bad specifications are refused.
+#[test]
+fn rub_flag() {
+    let model = repo("examples/rotor_on_fluid_film_bearings.toml");
+    let v = json(&[
+        "transient",
+        &model,
+        "--speed",
+        "4900rpm",
+        "--duration",
+        "0.5s",
+        "-u",
+        "6:200g*mm@0",
+        "--output",
+        "6",
+        "--rub",
+        "6:4um:50MN/m:0.1",
+        "--json",
+    ]);
+    let r = &v["rub"];
+    assert_eq!(r["rub"]["node"], 6);
+    assert!((r["rub"]["clearance_m"].as_f64().unwrap() - 4e-6).abs() < 1e-15);
+    assert!((r["rub"]["stiffness_n_m"].as_f64().unwrap() - 5e7).abs() < 1e-3);
+    assert!(r["contact_steps"].as_u64().unwrap() > 0);
+    assert_eq!(r["newton_unconverged_steps"], 0);
+    // the orbit is held near the clearance: the largest radius exceeds it by the penetration
+    let pen = r["max_penetration_m"].as_f64().unwrap();
+    let rmax = v["nodes"][0]["summary"]["max_radius_m"].as_f64().unwrap();
+    assert!(
+        (rmax - 4e-6 - pen).abs() < 1e-9 * rmax.max(1e-6) + 1e-12,
+        "{rmax} {pen}"
+    );
+    for (spec, want) in [
+        ("6:4um", "NODE:CLEARANCE:STIFFNESS"),
+        ("6:0um:50MN/m", "clearance"),
+        ("6:4um:-5MN/m", "stiffness"),
+        ("6:4um:50MN/m:-0.1", "friction"),
+        ("99:4um:50MN/m", "node 99 does not exist"),
+    ] {
+        let (code, _, err) = run(&[
+            "transient",
+            &model,
+            "--speed",
+            "3000rpm",
+            "--duration",
+            "0.1s",
+            "-u",
+            "6:1g*mm",
+            "--rub",
+            spec,
+        ]);
+        assert_eq!(code, 2, "{spec}: {err}");
+        assert!(err.contains(want), "{spec}: {err}");
+    }
+}

@@ -82,6 +82,48 @@ pub struct State {
     pub a: Vec<f64>,
 }
 
+/// Outcome of the Newton iterations of [`Newmark::step_nonlinear`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Newton {
+    /// iterations done
+    pub iterations: usize,
+    /// the update fell below the tolerance
+    pub converged: bool,
+}
+
+/// Solve a small dense system in place (row-major k×k, partial pivoting); false if singular.
+fn solve_small(k: usize, a: &mut [f64], b: &mut [f64]) -> bool {
+    for col in 0..k {
+        let piv = (col..k)
+            .max_by(|&i, &j| a[i * k + col].abs().total_cmp(&a[j * k + col].abs()))
+            .expect("rows");
+        if a[piv * k + col] == 0.0 || a[piv * k + col].is_nan() {
+            return false;
+        }
+        if piv != col {
+            for j in 0..k {
+                a.swap(piv * k + j, col * k + j);
+            }
+            b.swap(piv, col);
+        }
+        for i in col + 1..k {
+            let f = a[i * k + col] / a[col * k + col];
+            for j in col..k {
+                a[i * k + j] -= f * a[col * k + j];
+            }
+            b[i] -= f * b[col];
+        }
+    }
+    for i in (0..k).rev() {
+        let mut s = b[i];
+        for j in i + 1..k {
+            s -= a[i * k + j] * b[j];
+        }
+        b[i] = s / a[i * k + i];
+    }
+    b.iter().all(|x| x.is_finite())
+}
+
 /// An integrator for one linear system and one fixed time step.
 pub struct Newmark {
     pattern: Pattern,
@@ -287,11 +329,17 @@ impl Newmark {
 
     /// Advance `state` by one step from load `f_n` (at `state.t`) to `f_np1` (at `state.t + h`).
     pub fn step(&mut self, state: &mut State, f_n: &[f64], f_np1: &[f64]) {
+        self.delta(state, f_n, f_np1);
+        let dq = std::mem::take(&mut self.rhs);
+        self.apply(state, &dq);
+        self.rhs = dq;
+    }
+
+    /// The displacement increment of a step, left in `self.rhs`.
+    fn delta(&mut self, state: &State, f_n: &[f64], f_np1: &[f64]) {
         let n = self.n();
         let Scheme { alpha, beta, gamma } = self.scheme;
         let h = self.h;
-        let a0 = 1.0 / (beta * h * h);
-        let a1 = gamma / (beta * h);
         let a2 = 1.0 / (beta * h);
         let a3 = 1.0 / (2.0 * beta) - 1.0;
         let a4 = gamma / beta - 1.0;
@@ -333,8 +381,21 @@ impl Newmark {
         self.pattern.mul_add(&self.m, 1.0, &self.tmp, &mut self.rhs);
         self.solver.solve(&mut self.rhs);
         // rhs is now Δq
+    }
+
+    /// Update the state by the displacement increment `dq` of a step.
+    fn apply(&self, state: &mut State, dq: &[f64]) {
+        let n = self.n();
+        let Scheme { beta, gamma, .. } = self.scheme;
+        let h = self.h;
+        let a0 = 1.0 / (beta * h * h);
+        let a1 = gamma / (beta * h);
+        let a2 = 1.0 / (beta * h);
+        let a3 = 1.0 / (2.0 * beta) - 1.0;
+        let a4 = gamma / beta - 1.0;
+        let a5 = h * (gamma / (2.0 * beta) - 1.0);
         for i in 0..n {
-            let dq = self.rhs[i];
+            let dq = dq[i];
             let a_new = a0 * dq - a2 * state.v[i] - a3 * state.a[i];
             let v_new = a1 * dq - a4 * state.v[i] - a5 * state.a[i];
             state.q[i] += dq;
@@ -342,6 +403,99 @@ impl Newmark {
             state.a[i] = a_new;
         }
         state.t += h;
+    }
+
+    /// Advance `state` by one step with, besides the linear loads, a nonlinear force that acts
+    /// through a few generalized directions: `f_nl = U g(c)` with `c = Uᵀ q` (the columns of
+    /// `U` in `basis`, k vectors of length n; for a force on physical DOFs they are unit
+    /// vectors, for a modal model the rows of the mode shapes at those DOFs). `g(c)` returns
+    /// the k force components and their k×k Jacobian ∂g/∂c (row-major).
+    ///
+    /// The equation at t_{n+1} is solved exactly (implicitly): with the factorised effective
+    /// stiffness A, `Δq = Δq_lin + (1+α) A⁻¹U g(c)`, so the unknown is only c:
+    /// `c − c_lin − (1+α) S g(c) = 0` with `S = Uᵀ A⁻¹ U` (k×k), solved by Newton iterations
+    /// until the update is below `tol` times |c| (or times `scale` if larger). `f_n` must
+    /// include `U g` of the previous step (HHT-α weights it); the force components at t_{n+1}
+    /// are returned with the Newton report.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_nonlinear(
+        &mut self,
+        state: &mut State,
+        f_n: &[f64],
+        f_np1: &[f64],
+        basis: &[Vec<f64>],
+        mut g: impl FnMut(&[f64]) -> (Vec<f64>, Vec<f64>),
+        tol: f64,
+        scale: f64,
+        max_iter: usize,
+    ) -> (Vec<f64>, Newton) {
+        let n = self.n();
+        let k = basis.len();
+        let alpha = self.scheme.alpha;
+        self.delta(state, f_n, f_np1);
+        let dq_lin = std::mem::take(&mut self.rhs);
+        // W = A⁻¹ U (k solves), S = Uᵀ W
+        let mut w: Vec<Vec<f64>> = Vec::with_capacity(k);
+        for u in basis {
+            let mut x = u.clone();
+            self.solver.solve(&mut x);
+            w.push(x);
+        }
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let s: Vec<f64> = (0..k * k)
+            .map(|ij| (1.0 + alpha) * dot(&basis[ij / k], &w[ij % k]))
+            .collect();
+        let c_lin: Vec<f64> = basis
+            .iter()
+            .map(|u| dot(u, &state.q) + dot(u, &dq_lin))
+            .collect();
+        let mut c = c_lin.clone();
+        let mut report = Newton {
+            iterations: 0,
+            converged: false,
+        };
+        let mut gc = vec![0.0; k];
+        for it in 1..=max_iter {
+            let (gv, jac) = g(&c);
+            gc = gv;
+            // residual and Jacobian I − S ∂g/∂c
+            let mut r: Vec<f64> = (0..k)
+                .map(|i| c[i] - c_lin[i] - (0..k).map(|j| s[i * k + j] * gc[j]).sum::<f64>())
+                .collect();
+            let mut jm: Vec<f64> = (0..k * k)
+                .map(|ij| {
+                    let (i, j) = (ij / k, ij % k);
+                    f64::from(u8::from(i == j))
+                        - (0..k).map(|l| s[i * k + l] * jac[l * k + j]).sum::<f64>()
+                })
+                .collect();
+            report.iterations = it;
+            if !solve_small(k, &mut jm, &mut r) {
+                break;
+            }
+            let mut step = 0.0f64;
+            let mut size = scale;
+            for i in 0..k {
+                c[i] -= r[i];
+                step = step.max(r[i].abs());
+                size = size.max(c[i].abs());
+            }
+            if step <= tol * size {
+                let (gv, _) = g(&c);
+                gc = gv;
+                report.converged = true;
+                break;
+            }
+        }
+        let mut dq = dq_lin;
+        for (wj, gj) in w.iter().zip(&gc) {
+            for i in 0..n {
+                dq[i] += (1.0 + alpha) * gj * wj[i];
+            }
+        }
+        self.apply(state, &dq);
+        self.rhs = dq;
+        (gc, report)
     }
 
     /// Integrate `steps` steps from `state`, with the load `force(t, f)` (writing f(t) into

@@ -409,3 +409,167 @@ fn gravity_starts_from_and_keeps_the_static_deflection() {
         assert!(dev < tol * sag.abs(), "{order:?}: {dev}");
     }
 }
+
+/// Phase 2, rub: synchronous full annular rub of the Jeffcott rotor of test 2 (m = 10 kg,
+/// k = 79.5 kN/m, here ζ = 0.1) at 0.9 ω_n with an unbalance giving a linear orbit of
+/// 3.1e-5 m against a clearance of 2e-5 m (k_s = k; μ = 0.1 and 0). Below resonance the
+/// contact stiffening moves the rotor away from it, and the damping force cΩr exceeds the
+/// friction's destabilising cross-coupling μ k_s r, so the full rub is the attracting state
+/// (with ζ = 0.02 and μ = 0.1 it is not: the run settles into a non-circular partial rub). The steady circular orbit of radius r
+/// solves the complex balance `(k − mΩ² + iΩc) Z + k_s (1 − δ/r)(1 + iμ) Z = m e Ω² e^{iφ}`,
+/// |Z| = r: here by bisection on `r |D(r)| = m e Ω²` (D the bracket), after checking on a
+/// grid that it has exactly one root above δ. After 8 s from rest (the start transient has
+/// decayed) the last revolution's 1X of x must equal Z: amplitude within 1e-3 (Newmark's
+/// (Ωh)²/12 = 8e-5 at 200 steps per revolution, amplified near resonance) and phase lag within
+/// 0.1°; y is −iZ; the Newton iterations converge in every step.
+#[test]
+fn jeffcott_full_annular_rub_closed_form() {
+    use rotorlab_lateral::analysis::transient::Rub;
+    let (e_mod, d, l, kb, m): (f64, f64, f64, f64, f64) = (211e9, 0.020, 1.0, 1e8, 10.0);
+    let i_area = PI * d.powi(4) / 64.0;
+    let k = 1.0 / (l.powi(3) / (48.0 * e_mod * i_area) + 1.0 / (2.0 * kb));
+    let wn = (k / m).sqrt();
+    let alpha = 2.0 * 0.1 * wn;
+    let c = alpha * m;
+    let model = jeffcott(alpha);
+    let w = 0.9 * wn;
+    let (me, phi) = (1e-4, 20f64.to_radians());
+    let (delta, ks, mu) = (2e-5, k, 0.1);
+    let rev = 2.0 * PI / w;
+    let opts = TransientOptions {
+        profile: SpeedProfile::Constant { speed: w },
+        duration: 8.0,
+        time_step: Some(rev / 200.3),
+        unbalances: vec![Unbalance {
+            node: 1,
+            magnitude: me,
+            angle: phi,
+        }],
+        nodes: vec![1],
+        rub: Some(Rub {
+            node: 1,
+            clearance: delta,
+            stiffness: ks,
+            friction: mu,
+        }),
+        ..Default::default()
+    };
+    for (order, mu) in [(Order::Full, mu), (Order::Modal(2), mu), (Order::Full, 0.0)] {
+        let dfun = |r: f64| {
+            let g = ks * (1.0 - delta / r);
+            c64::new(k - m * w * w + g, w * c + mu * g)
+        };
+        let res = |r: f64| r * dfun(r).norm() - me * w * w;
+        let grid: Vec<f64> = (1..=4000)
+            .map(|i| delta * (1.0 + i as f64 * 1e-3))
+            .collect();
+        let roots = grid
+            .windows(2)
+            .filter(|g| res(g[0]) * res(g[1]) < 0.0)
+            .count();
+        assert_eq!(
+            roots, 1,
+            "the closed form must have one root above the clearance"
+        );
+        let (mut lo, mut hi) = (delta, delta * 5.0);
+        assert!(res(lo) < 0.0 && res(hi) > 0.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if res(mid) > 0.0 { hi = mid } else { lo = mid }
+        }
+        let r = 0.5 * (lo + hi);
+        let z = c64::from_polar(me * w * w, phi) / dfun(r);
+        let rub = Rub {
+            node: 1,
+            clearance: delta,
+            stiffness: ks,
+            friction: mu,
+        };
+        let t = transient(
+            &model,
+            &TransientOptions {
+                order: Some(order),
+                rub: Some(rub),
+                ..opts.clone()
+            },
+        )
+        .unwrap();
+        let s = &t.nodes[0].summary;
+        let rs = t.rub.as_ref().unwrap();
+        let (ax, lx) = (s.final_x_1x_m.unwrap(), s.final_x_phase_lag_deg.unwrap());
+        let (ay, ly) = (s.final_y_1x_m.unwrap(), s.final_y_phase_lag_deg.unwrap());
+        eprintln!(
+            "{order:?} mu {mu}: r = {r:.6e} (closed form), x {ax:.6e} lag {lx:.3} vs {:.3}; y {ay:.6e} lag {ly:.3} vs {:.3}; contact {:.3}, newton max {} unconverged {}",
+            phase_lag_deg(z),
+            phase_lag_deg(c64::new(0.0, -1.0) * z),
+            rs.contact_fraction,
+            rs.newton_max_iterations,
+            rs.newton_unconverged_steps
+        );
+        assert!(
+            (ax / r - 1.0).abs() < 1e-3 && (ay / r - 1.0).abs() < 1e-3,
+            "{order:?}"
+        );
+        let dl = |a: f64, b: f64| ((a - b + 540.0).rem_euclid(360.0) - 180.0).abs();
+        assert!(dl(lx, phase_lag_deg(z)) < 0.1, "{order:?}");
+        assert!(
+            dl(ly, phase_lag_deg(c64::new(0.0, -1.0) * z)) < 0.1,
+            "{order:?}"
+        );
+        assert_eq!(rs.newton_unconverged_steps, 0);
+        assert!(rs.contact_fraction > 0.5);
+    }
+}
+
+/// Phase 2, rub: a clearance larger than the orbit never closes, and the run is the linear
+/// run to the last bit (the nonlinear step with a zero contact force is the linear step).
+#[test]
+fn rub_without_contact_is_the_linear_run() {
+    use rotorlab_lateral::analysis::transient::Rub;
+    let model = damped_rotor(true, true);
+    let base = TransientOptions {
+        profile: SpeedProfile::Ramp {
+            from: 0.0,
+            to: 500.0,
+        },
+        duration: 0.5,
+        unbalances: vec![Unbalance {
+            node: 5,
+            magnitude: 1e-4,
+            angle: 0.3,
+        }],
+        nodes: vec![5, 8],
+        order: Some(Order::Full),
+        ..Default::default()
+    };
+    let lin = transient(&model, &base).unwrap();
+    let rub = transient(
+        &model,
+        &TransientOptions {
+            rub: Some(Rub {
+                node: 5,
+                clearance: 1.0,
+                stiffness: 1e8,
+                friction: 0.2,
+            }),
+            ..base.clone()
+        },
+    )
+    .unwrap();
+    assert_eq!(rub.rub.as_ref().unwrap().contact_steps, 0);
+    let worst = lin
+        .nodes
+        .iter()
+        .zip(&rub.nodes)
+        .flat_map(|(a, b)| {
+            a.x_m
+                .iter()
+                .zip(&b.x_m)
+                .chain(a.y_m.iter().zip(&b.y_m))
+                .map(|(p, q)| (p - q).abs())
+        })
+        .fold(0.0f64, f64::max);
+    let scale = lin.nodes[0].summary.max_radius_m;
+    eprintln!("no contact: largest difference {worst:.2e} of {scale:.3e}");
+    assert!(worst <= 1e-12 * scale, "{worst}");
+}

@@ -8,7 +8,7 @@ use rotorlab_core::newmark::Scheme;
 use rotorlab_core::units::{self, Quantity, rad_s_to_rpm};
 use rotorlab_lateral::analysis::response::Unbalance;
 use rotorlab_lateral::analysis::transient::{
-    Order, SpeedProfile, TransientOptions, TransientResult, transient,
+    Order, Rub, SpeedProfile, TransientOptions, TransientResult, transient,
 };
 use std::path::PathBuf;
 
@@ -47,6 +47,11 @@ pub struct Args {
     /// `hht:ALPHA` with ALPHA in [-1/3, 0], e.g. hht:-0.05
     #[arg(long, default_value = "newmark")]
     pub method: String,
+    /// Rotor-stator rub NODE:CLEARANCE:STIFFNESS[:FRICTION], e.g. 5:0.2mm:50MN/m:0.1: radial
+    /// contact force k_s(r - clearance) beyond the clearance and Coulomb friction against the
+    /// rotation (Newton iterations in every step)
+    #[arg(long, value_name = "NODE:CLEARANCE:STIFFNESS[:FRICTION]")]
+    pub rub: Option<String>,
     /// Refuse runs of more time steps than this
     #[arg(long, default_value_t = 5_000_000)]
     pub max_steps: usize,
@@ -67,6 +72,43 @@ fn time(flag: &str, text: &str) -> Result<f64, Failure> {
         return Err(anyhow!("{flag}: '{text}' must be a finite time > 0 (e.g. 10s, 1e-4s)").into());
     }
     Ok(v)
+}
+
+fn rub(text: &str) -> Result<Rub, Failure> {
+    let parts: Vec<&str> = text.split(':').collect();
+    if !(3..=4).contains(&parts.len()) {
+        return Err(anyhow!(
+            "--rub: '{text}' is not NODE:CLEARANCE:STIFFNESS[:FRICTION] (e.g. 5:0.2mm:50MN/m:0.1)"
+        )
+        .into());
+    }
+    let node = specs::node("--rub", parts[0])?;
+    let clearance = units::parse(parts[1].trim(), Quantity::Length)
+        .map_err(|e| anyhow!("--rub: clearance '{}': {e}", parts[1]))?;
+    let stiffness = units::parse(parts[2].trim(), Quantity::Stiffness)
+        .map_err(|e| anyhow!("--rub: stiffness '{}': {e}", parts[2]))?;
+    let friction = match parts.get(3) {
+        Some(f) => f
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| anyhow!("--rub: friction coefficient '{f}' is not a number"))?,
+        None => 0.0,
+    };
+    if !(clearance.is_finite() && clearance > 0.0) {
+        return Err(anyhow!("--rub: clearance '{}' must be > 0", parts[1]).into());
+    }
+    if !(stiffness.is_finite() && stiffness > 0.0) {
+        return Err(anyhow!("--rub: stiffness '{}' must be > 0", parts[2]).into());
+    }
+    if !(friction.is_finite() && friction >= 0.0) {
+        return Err(anyhow!("--rub: friction coefficient {friction} must be >= 0").into());
+    }
+    Ok(Rub {
+        node,
+        clearance,
+        stiffness,
+        friction,
+    })
 }
 
 fn options(a: &Args) -> Result<TransientOptions, Failure> {
@@ -151,6 +193,7 @@ fn options(a: &Args) -> Result<TransientOptions, Failure> {
         nodes,
         order,
         scheme,
+        rub: a.rub.as_deref().map(rub).transpose()?,
         max_steps: a.max_steps,
         ..Default::default()
     })
@@ -191,6 +234,25 @@ fn print_table(r: &TransientResult) {
     );
     if r.gravity {
         println!("  gravity on: started from the static deflection");
+    }
+    if let Some(rs) = &r.rub
+        && let Some(rb) = rs.rub
+    {
+        println!(
+            "  rub at node {}: clearance {:.4} mm, k_s {:.4e} N/m, friction {}; in contact {:.1}% of the steps{}, largest normal force {:.4e} N, penetration {:.4} um; Newton: at most {} iterations, {} steps unconverged",
+            rb.node,
+            rb.clearance * 1e3,
+            rb.stiffness,
+            rb.friction,
+            100.0 * rs.contact_fraction,
+            rs.first_contact_s
+                .map(|t| format!(" (first at {t:.4} s)"))
+                .unwrap_or_default(),
+            rs.max_normal_force_n,
+            rs.max_penetration_m * 1e6,
+            rs.newton_max_iterations,
+            rs.newton_unconverged_steps
+        );
     }
     println!("amplitudes 0-pk, um; phase lag deg from the reference mark, against rotation");
     println!(

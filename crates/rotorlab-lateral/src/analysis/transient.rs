@@ -86,6 +86,80 @@ pub enum Order {
     ModalAuto,
 }
 
+/// A rotor–stator rub at a shaft node: a stator ring concentric with the bearing axis with
+/// radial clearance `clearance` (m). When the orbit radius r exceeds it, the contact force on
+/// the rotor is `−k_s (r − δ)` radially (N) and the Coulomb friction `μ N` tangentially,
+/// against the direction of rotation (the rotor surface slides forward over the stator: its
+/// surface speed RΩ is taken to exceed the whirl velocity of the centre, so no contact radius
+/// is needed; rolling contact / dry whip is not modelled). No friction at Ω = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Rub {
+    /// shaft node
+    pub node: usize,
+    /// radial clearance δ, m (> 0)
+    #[serde(rename = "clearance_m")]
+    pub clearance: f64,
+    /// contact stiffness k_s, N/m (> 0)
+    #[serde(rename = "stiffness_n_m")]
+    pub stiffness: f64,
+    /// Coulomb friction coefficient μ (≥ 0)
+    pub friction: f64,
+}
+
+impl Rub {
+    /// Force (N, x and y) on the rotor at centre position `c` (m), speed `w`, and its
+    /// Jacobian ∂F/∂c (row-major 2×2): `F = −g(r)(I + μ R₉₀) c`, `g = k_s (1 − δ/r)` in contact.
+    pub fn force(&self, c: &[f64], w: f64) -> (Vec<f64>, Vec<f64>) {
+        let r = c[0].hypot(c[1]);
+        if r <= self.clearance {
+            return (vec![0.0; 2], vec![0.0; 4]);
+        }
+        let mu = if w > 0.0 { self.friction } else { 0.0 };
+        let ks = self.stiffness;
+        let g = ks * (1.0 - self.clearance / r);
+        // (I + μR90) = [[1, −μ], [μ, 1]]
+        let p = [[1.0, -mu], [mu, 1.0]];
+        let f = vec![
+            -g * (p[0][0] * c[0] + p[0][1] * c[1]),
+            -g * (p[1][0] * c[0] + p[1][1] * c[1]),
+        ];
+        // ∂(g c)/∂c = g I + k_s δ c cᵀ / r³
+        let h = ks * self.clearance / (r * r * r);
+        let d = [
+            [g + h * c[0] * c[0], h * c[0] * c[1]],
+            [h * c[1] * c[0], g + h * c[1] * c[1]],
+        ];
+        let mut jac = vec![0.0; 4];
+        for i in 0..2 {
+            for j in 0..2 {
+                jac[i * 2 + j] = -(p[i][0] * d[0][j] + p[i][1] * d[1][j]);
+            }
+        }
+        (f, jac)
+    }
+}
+
+/// Contact statistics of a rub over the run.
+#[derive(Debug, Clone, Serialize, Default)]
+pub struct RubSummary {
+    /// the rub
+    pub rub: Option<Rub>,
+    /// steps that ended in contact
+    pub contact_steps: usize,
+    /// share of the steps in contact
+    pub contact_fraction: f64,
+    /// first time in contact, s
+    pub first_contact_s: Option<f64>,
+    /// largest normal contact force, N
+    pub max_normal_force_n: f64,
+    /// largest penetration r − δ, m
+    pub max_penetration_m: f64,
+    /// most Newton iterations in a step
+    pub newton_max_iterations: usize,
+    /// steps whose Newton iterations did not converge
+    pub newton_unconverged_steps: usize,
+}
+
 /// Options of a transient run.
 #[derive(Debug, Clone)]
 pub struct TransientOptions {
@@ -109,6 +183,8 @@ pub struct TransientOptions {
     pub order: Option<Order>,
     /// integration scheme
     pub scheme: Scheme,
+    /// a rotor–stator rub (nonlinear; Newton iterations within each step)
+    pub rub: Option<Rub>,
     /// refuse runs of more steps than this
     pub max_steps: usize,
     /// at most about this many stored samples of the time traces (every k-th step; the
@@ -128,6 +204,7 @@ impl Default for TransientOptions {
             nodes: Vec::new(),
             order: None,
             scheme: Scheme::average_acceleration(),
+            rub: None,
             max_steps: 5_000_000,
             max_samples: 20_000,
         }
@@ -229,6 +306,8 @@ pub struct TransientResult {
     pub modal_truncation_error: Option<f64>,
     /// run started from the static deflection under gravity
     pub gravity: bool,
+    /// contact statistics of the rub (`null` without one)
+    pub rub: Option<RubSummary>,
     /// sample times, s
     pub time_s: Vec<f64>,
     /// speed at each sample, rpm
@@ -355,6 +434,42 @@ fn check(model: &RotorModel, opts: &TransientOptions) -> Result<(), LateralError
             "modes",
             "0 modes: give at least 1 (or the full order)",
         ));
+    }
+    if let Some(r) = &opts.rub {
+        if r.node >= model.n_shaft_nodes() {
+            return Err(LateralError::invalid(
+                "rub",
+                format!(
+                    "node {} does not exist; the model has shaft nodes 0 to {}",
+                    r.node,
+                    model.n_shaft_nodes() - 1
+                ),
+            ));
+        }
+        if !(r.clearance.is_finite() && r.clearance > 0.0) {
+            return Err(LateralError::invalid(
+                "rub",
+                format!("clearance {} m must be finite and > 0", r.clearance),
+            ));
+        }
+        if !(r.stiffness.is_finite() && r.stiffness > 0.0) {
+            return Err(LateralError::invalid(
+                "rub",
+                format!(
+                    "contact stiffness {} N/m must be finite and > 0",
+                    r.stiffness
+                ),
+            ));
+        }
+        if !(r.friction.is_finite() && r.friction >= 0.0) {
+            return Err(LateralError::invalid(
+                "rub",
+                format!(
+                    "friction coefficient {} must be finite and >= 0",
+                    r.friction
+                ),
+            ));
+        }
     }
     if opts.max_samples == 0 {
         return Err(LateralError::invalid("max_samples", "must be at least 1"));
@@ -881,7 +996,31 @@ fn run(
     };
     let (mut mv, mut cv, mut kv) = (Vec::new(), Vec::new(), Vec::new());
     mats.at(w_ref, 0.0, &mut mv, &mut cv, &mut kv)?;
-    let (omega, shapes) = undamped(&asm, &mv, &kv)?;
+    // the undamped modes of the symmetric part of K; speed-dependent bearings whose symmetric
+    // part is indefinite (fluid films near their stability limit) enter with only the moduli
+    // of their direct stiffnesses: the basis only has to span the motion, and the truncation
+    // check measures how well it does
+    let (omega, shapes) = match undamped(&asm, &mv, &kv) {
+        Ok(x) => x,
+        Err(e) => {
+            let dynamic = asm.speed_dependent_slots();
+            if dynamic.is_empty() {
+                return Err(e);
+            }
+            let mut kb = kv.clone();
+            for (i, j, sl) in asm.pattern.entries() {
+                if dynamic.binary_search(&sl).is_ok() {
+                    let base = asm.k0[sl] + w_ref * asm.kc[sl];
+                    kb[sl] = if i == j {
+                        base + (kv[sl] - base).abs()
+                    } else {
+                        base
+                    };
+                }
+            }
+            undamped(&asm, &mv, &kb)?
+        }
+    };
     let w1st = omega
         .iter()
         .copied()
@@ -1031,6 +1170,29 @@ fn run(
     let mut modal_truncation_error = None;
     let mut basis_vectors = None;
     let mut n_modes_used = n_modes;
+    let rub = opts.rub;
+    let mut rs = RubSummary {
+        rub,
+        ..Default::default()
+    };
+    // account one step's contact
+    let contact =
+        |rs: &mut RubSummary, c: &[f64], t: f64, newton: Option<rotorlab_core::newmark::Newton>| {
+            let Some(r) = rub else { return };
+            let pen = c[0].hypot(c[1]) - r.clearance;
+            if pen > 0.0 {
+                rs.contact_steps += 1;
+                rs.first_contact_s.get_or_insert(t);
+                rs.max_penetration_m = rs.max_penetration_m.max(pen);
+                rs.max_normal_force_n = rs.max_normal_force_n.max(r.stiffness * pen);
+            }
+            if let Some(nw) = newton {
+                rs.newton_max_iterations = rs.newton_max_iterations.max(nw.iterations);
+                if !nw.converged {
+                    rs.newton_unconverged_steps += 1;
+                }
+            }
+        };
     let mut diverged = false;
     let ub = &opts.unbalances;
     match order {
@@ -1075,6 +1237,22 @@ fn run(
             let mut f_n = vec![0.0; n];
             let mut f_np1 = vec![0.0; n];
             force(0.0, &mut f_n);
+            let rub_basis: Vec<Vec<f64>> = match rub {
+                Some(r) => (0..2)
+                    .map(|c| {
+                        let mut u = vec![0.0; n];
+                        u[model.dof(r.node) + c] = 1.0;
+                        u
+                    })
+                    .collect(),
+                None => Vec::new(),
+            };
+            if let Some(r) = rub {
+                let d = model.dof(r.node);
+                let (g, _) = r.force(&[q0[d], q0[d + 1]], w0);
+                f_n[d] += g[0];
+                f_n[d + 1] += g[1];
+            }
             let mut nm = Newmark::new(
                 asm.pattern.clone(),
                 mv.clone(),
@@ -1103,7 +1281,25 @@ fn run(
                     nm.update_matrices(&mv, &cv, &kv)
                         .map_err(|e| LateralError::analysis("transient", e))?;
                 }
-                nm.step(&mut st, &f_n, &f_np1);
+                if let Some(r) = rub {
+                    let w1 = kinematics(profile, dur, t1).0;
+                    let (g, nw) = nm.step_nonlinear(
+                        &mut st,
+                        &f_n,
+                        &f_np1,
+                        &rub_basis,
+                        |c| r.force(c, w1),
+                        1e-10,
+                        1e-3 * r.clearance,
+                        50,
+                    );
+                    let d = model.dof(r.node);
+                    f_np1[d] += g[0];
+                    f_np1[d + 1] += g[1];
+                    contact(&mut rs, &[st.q[d], st.q[d + 1]], t1, Some(nw));
+                } else {
+                    nm.step(&mut st, &f_n, &f_np1);
+                }
                 st.t = t1;
                 std::mem::swap(&mut f_n, &mut f_np1);
                 for (o, &d) in xy.iter_mut().zip(&dofs) {
@@ -1137,6 +1333,13 @@ fn run(
                 let mut f = vec![0.0; n];
                 asm.pattern.mul_add(&kv, 1.0, d, &mut f);
                 loads.push(f);
+            }
+            if let Some(rb) = rub {
+                for c in 0..2 {
+                    let mut f = vec![0.0; n];
+                    f[model.dof(rb.node) + c] = 1.0;
+                    loads.push(f);
+                }
             }
             let static_shapes = static_shapes(&asm, &kv, &loads)?;
             if static_shapes.is_none() && !loads.is_empty() {
@@ -1293,6 +1496,26 @@ fn run(
             let mut f_n = vec![0.0; r];
             let mut f_np1 = vec![0.0; r];
             force(0.0, &mut f_n);
+            // the rub acts through the rows of the basis at the node's x and y
+            let rub_basis: Vec<Vec<f64>> = match rub {
+                Some(rb) => (0..2)
+                    .map(|c| {
+                        let d = model.dof(rb.node) + c;
+                        (0..r).map(|j| red.phi[j * n + d]).collect()
+                    })
+                    .collect(),
+                None => Vec::new(),
+            };
+            if let Some(rb) = rub {
+                let d = model.dof(rb.node);
+                let c = [red.expand_dof(&eta0, d), red.expand_dof(&eta0, d + 1)];
+                let (g, _) = rb.force(&c, w0);
+                for (u, gc) in rub_basis.iter().zip(&g) {
+                    for (f, uj) in f_n.iter_mut().zip(u) {
+                        *f += uj * gc;
+                    }
+                }
+            }
             let mut nm = Newmark::new(
                 dense.clone(),
                 mp.clone(),
@@ -1335,7 +1558,29 @@ fn run(
                     nm.update_matrices(&mp, &cp, &kp)
                         .map_err(|e| LateralError::analysis("transient (modal)", e))?;
                 }
-                nm.step(&mut st, &f_n, &f_np1);
+                if let Some(r) = rub {
+                    let w1 = kinematics(profile, dur, t1).0;
+                    let (g, nw) = nm.step_nonlinear(
+                        &mut st,
+                        &f_n,
+                        &f_np1,
+                        &rub_basis,
+                        |c| r.force(c, w1),
+                        1e-10,
+                        1e-3 * r.clearance,
+                        50,
+                    );
+                    for (u, gc) in rub_basis.iter().zip(&g) {
+                        for (f, uj) in f_np1.iter_mut().zip(u) {
+                            *f += uj * gc;
+                        }
+                    }
+                    let d = model.dof(r.node);
+                    let c = [red.expand_dof(&st.q, d), red.expand_dof(&st.q, d + 1)];
+                    contact(&mut rs, &c, t1, Some(nw));
+                } else {
+                    nm.step(&mut st, &f_n, &f_np1);
+                }
                 st.t = t1;
                 std::mem::swap(&mut f_n, &mut f_np1);
                 for (o, &d) in xy.iter_mut().zip(&dofs) {
@@ -1361,6 +1606,19 @@ fn run(
             warnings.push(x);
         }
     }
+    let rub_summary = rub.map(|r| {
+        rs.contact_fraction = rs.contact_steps as f64 / steps as f64;
+        if rs.newton_unconverged_steps > 0 {
+            warnings.push(Warning::new(
+                "rub_newton_unconverged",
+                format!(
+                    "the Newton iterations of the rub at node {} did not converge in {} of {steps} steps (50 iterations); the contact force of those steps is the last iterate",
+                    r.node, rs.newton_unconverged_steps
+                ),
+            ));
+        }
+        rs.clone()
+    });
     if diverged {
         warnings.push(Warning::new(
             "diverged",
@@ -1455,6 +1713,7 @@ fn run(
         highest_mode_hz: rad_s_to_hz(w_hi),
         modal_truncation_error,
         gravity: opts.gravity,
+        rub: rub_summary,
         time_s,
         speed_rpm,
         nodes: out_nodes,
