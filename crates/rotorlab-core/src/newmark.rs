@@ -742,4 +742,60 @@ mod tests {
             assert!(e2 < 1e-2, "{scheme:?}: error {e2}");
         }
     }
+
+    /// A nonlinear force through `step_nonlinear`: the Duffing oscillator
+    /// `q'' + 0.2 q' + 100 q + 1e4 q³ = 0` from q = 0.2 (the cubic force is 40% of the linear
+    /// one there) against an independent RK4 integration with a 100-times finer step: both
+    /// schemes converge with order 2 (ratio 3.6–4.4) and Newton converges in every step.
+    #[test]
+    fn nonlinear_force_second_order() {
+        let (c, k, k3): (f64, f64, f64) = (0.2, 100.0, 1e4);
+        let t_end: f64 = 2.0;
+        let rk = {
+            let f = |y: [f64; 2]| [y[1], -c * y[1] - k * y[0] - k3 * y[0].powi(3)];
+            let h = 1e-5;
+            let mut y = [0.2, 0.0];
+            for _ in 0..(t_end / h).round() as usize {
+                let k1 = f(y);
+                let k2 = f([y[0] + h / 2.0 * k1[0], y[1] + h / 2.0 * k1[1]]);
+                let k3_ = f([y[0] + h / 2.0 * k2[0], y[1] + h / 2.0 * k2[1]]);
+                let k4 = f([y[0] + h * k3_[0], y[1] + h * k3_[1]]);
+                for i in 0..2 {
+                    y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3_[i] + k4[i]);
+                }
+            }
+            y[0]
+        };
+        for scheme in [Scheme::average_acceleration(), Scheme::hht(-0.1).unwrap()] {
+            let err = |h: f64| {
+                let (p, mm, cc, kk) = sdof(1.0, c, k);
+                let mut nm = Newmark::new(p, mm, cc, kk, scheme, h).unwrap();
+                let q0 = 0.2;
+                let g0 = -k3 * q0 * q0 * q0;
+                let mut s = nm.initial_state(0.0, &[q0], &[0.0], &[g0]).unwrap();
+                let mut f_n = vec![g0];
+                for _ in 0..(t_end / h).round() as usize {
+                    let (g, nw) = nm.step_nonlinear(
+                        &mut s,
+                        &f_n,
+                        &[0.0],
+                        &[vec![1.0]],
+                        |q| (vec![-k3 * q[0].powi(3)], vec![-3.0 * k3 * q[0] * q[0]]),
+                        1e-12,
+                        1e-6,
+                        30,
+                    );
+                    assert!(nw.converged);
+                    f_n = g;
+                }
+                (s.q[0] - rk).abs()
+            };
+            let (e1, e2) = (err(1e-3), err(5e-4));
+            let ratio = e1 / e2;
+            assert!(
+                (3.6..4.4).contains(&ratio),
+                "{scheme:?}: ratio {ratio} ({e1}, {e2})"
+            );
+        }
+    }
 }
