@@ -647,42 +647,19 @@ impl Revolutions {
     }
 }
 
-/// Solve a small dense complex system in place (Gaussian elimination, partial pivoting);
-/// `a` row-major n×n. Returns false if singular.
-fn solve_dense_c(n: usize, a: &mut [c64], b: &mut [c64]) -> bool {
-    for col in 0..n {
-        let piv = (col..n)
-            .max_by(|&i, &j| a[i * n + col].norm().total_cmp(&a[j * n + col].norm()))
-            .expect("rows");
-        if a[piv * n + col].norm() == 0.0 {
-            return false;
-        }
-        if piv != col {
-            for j in 0..n {
-                a.swap(piv * n + j, col * n + j);
-            }
-            b.swap(piv, col);
-        }
-        let d = a[col * n + col];
-        for i in col + 1..n {
-            let f = a[i * n + col] / d;
-            if f.norm() == 0.0 {
-                continue;
-            }
-            for j in col..n {
-                let v = a[col * n + j];
-                a[i * n + j] -= f * v;
-            }
-            let v = b[col];
-            b[i] -= f * v;
-        }
+/// Solve a small dense complex system (faer's partial-pivoting LU); `a` row-major n×n, `b`
+/// overwritten with the solution. Returns false if the matrix is singular (a non-finite
+/// solution).
+fn solve_dense_c(n: usize, a: &[c64], b: &mut [c64]) -> bool {
+    use faer::linalg::solvers::Solve;
+    let m = faer::Mat::<c64>::from_fn(n, n, |i, j| a[i * n + j]);
+    let rhs = faer::Mat::<c64>::from_fn(n, 1, |i, _| b[i]);
+    let x = m.partial_piv_lu().solve(rhs.as_ref());
+    if (0..n).any(|i| !(x[(i, 0)].re.is_finite() && x[(i, 0)].im.is_finite())) {
+        return false;
     }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for j in i + 1..n {
-            s -= a[i * n + j] * b[j];
-        }
-        b[i] = s / a[i * n + i];
+    for (i, bi) in b.iter_mut().enumerate() {
+        *bi = x[(i, 0)];
     }
     true
 }
@@ -912,7 +889,7 @@ fn truncation_error(
     let i = c64::new(0.0, 1.0);
     for (si, &w) in speeds.iter().enumerate() {
         red.at(asm, model, w, 0.0, mats, &mut mr, &mut cr, &mut kr)?;
-        let mut a: Vec<c64> = (0..r * r)
+        let a: Vec<c64> = (0..r * r)
             .map(|ij| c64::new(kr[ij] - w * w * mr[ij], w * cr[ij]))
             .collect();
         let mut b = vec![c64::new(0.0, 0.0); r];
@@ -923,7 +900,7 @@ fn truncation_error(
                 *bj += red.phi[j * n + d] * fa - i * fa * red.phi[j * n + d + 1];
             }
         }
-        if !solve_dense_c(r, &mut a, &mut b) {
+        if !solve_dense_c(r, &a, &mut b) {
             continue;
         }
         for (jn, &d) in dofs.iter().enumerate() {
@@ -1474,12 +1451,12 @@ fn run(
                     }
                 }
                 if opts.gravity {
-                    let mut a: Vec<c64> = kr
+                    let a: Vec<c64> = kr
                         .iter()
                         .zip(&red.g)
                         .map(|(k, g)| c64::new(k - acc0 * g, 0.0))
                         .collect();
-                    if !solve_dense_c(r, &mut a, &mut rhs) {
+                    if !solve_dense_c(r, &a, &mut rhs) {
                         return Err(LateralError::invalid(
                             "gravity",
                             "the reduced stiffness is singular: the rotor has no static equilibrium under gravity (is it supported?)",
