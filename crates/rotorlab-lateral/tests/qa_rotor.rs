@@ -16,6 +16,16 @@ fn rpm_grid(a: f64, b: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// ROSS 3.1's 1× crossings of m3, rpm (every root, no tracking).
+fn ross_m3_crossings() -> Vec<f64> {
+    json("testdata/ross/qa_m3_critical_speeds.json")["critical_speeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["speed_rpm"].as_f64().unwrap())
+        .collect()
+}
+
 fn run(model: &RotorModel, n: usize, modes: usize, orders: &[f64]) -> CampbellResult {
     campbell(
         model,
@@ -78,13 +88,7 @@ fn assert_real_crossings(model: &RotorModel, r: &CampbellResult) {
 #[test]
 fn m3_critical_speeds_are_the_ross_crossings() {
     let model = load_model(&repo("testdata/qa/m3_speed_tables.toml")).unwrap();
-    let reference = json("testdata/ross/qa_m3_critical_speeds.json");
-    let want: Vec<f64> = reference["critical_speeds"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| c["speed_rpm"].as_f64().unwrap())
-        .collect();
+    let want = ross_m3_crossings();
     assert_eq!(want.len(), 2);
     for n in [61, 121] {
         let r = run(&model, n, 6, &[1.0]);
@@ -319,13 +323,7 @@ fn round_off_real_parts_are_not_negative_damping() {
 #[test]
 fn m3_with_twelve_lines_solves_again_past_overdamped_roots() {
     let model = load_model(&repo("testdata/qa/m3_speed_tables.toml")).unwrap();
-    let reference = json("testdata/ross/qa_m3_critical_speeds.json");
-    let want: Vec<f64> = reference["critical_speeds"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| c["speed_rpm"].as_f64().unwrap())
-        .collect();
+    let want = ross_m3_crossings();
     let r = campbell(
         &model,
         &rpm_grid(0.0, 9000.0, 61),

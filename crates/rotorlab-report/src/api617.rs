@@ -247,15 +247,10 @@ pub fn markdown(r: &Api617Result, plots: &[(String, String)]) -> String {
             );
         }
         if !r.backward_not_excited_rpm.is_empty() {
-            let v: Vec<String> = r
-                .backward_not_excited_rpm
-                .iter()
-                .map(|n| format!("{n:.0}"))
-                .collect();
             let _ = writeln!(
                 s,
                 "\nBackward critical speeds without a response peak of their own (not excited by the unbalance, no case): {} rpm.",
-                v.join(", ")
+                r.backward_not_excited_text()
             );
         }
         for c in &r.cases {

@@ -159,14 +159,9 @@ fn print_report(r: &Api617Result) {
         }
     }
     if !r.backward_not_excited_rpm.is_empty() {
-        let v: Vec<String> = r
-            .backward_not_excited_rpm
-            .iter()
-            .map(|n| format!("{n:.0}"))
-            .collect();
         println!(
             "backward critical speeds without a response peak of their own (not excited by the unbalance, no case): {} rpm",
-            v.join(", ")
+            r.backward_not_excited_text()
         );
     }
     if let Some(l) = &r.level1 {

@@ -313,6 +313,17 @@ pub struct Api617Result {
     pub warnings: Vec<Warning>,
 }
 
+impl Api617Result {
+    /// `backward_not_excited_rpm` as text, e.g. "5665, 9120" (rpm, whole numbers).
+    pub fn backward_not_excited_text(&self) -> String {
+        self.backward_not_excited_rpm
+            .iter()
+            .map(|n| format!("{n:.0}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
 fn std_err(field: &str, e: rotorlab_standards::StandardsError) -> LateralError {
     LateralError::invalid(field, e.to_string())
 }

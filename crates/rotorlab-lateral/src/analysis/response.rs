@@ -489,7 +489,26 @@ fn check_unbalances(model: &RotorModel, opts: &UnbalanceOptions) -> Result<(), L
     if opts.unbalances.is_empty() && opts.moments.is_empty() {
         return Err(LateralError::invalid("unbalance", "no unbalance given"));
     }
-    for (k, u) in opts.unbalances.iter().enumerate() {
+    check_unbalance_list(model, &opts.unbalances)?;
+    for (k, u) in opts.moments.iter().enumerate() {
+        check_node(model, u.node, &format!("moment unbalance[{k}]"), true)?;
+        if !(u.magnitude.is_finite() && u.angle.is_finite()) {
+            return Err(LateralError::invalid(
+                format!("moment unbalance[{k}]"),
+                "magnitude and angle must be finite",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Each mass unbalance at a shaft node, with a finite magnitude ≥ 0 and a finite angle (the
+/// frequency-domain and the time-domain responses share this check).
+pub(crate) fn check_unbalance_list(
+    model: &RotorModel,
+    unbalances: &[Unbalance],
+) -> Result<(), LateralError> {
+    for (k, u) in unbalances.iter().enumerate() {
         check_node(model, u.node, &format!("unbalance[{k}]"), true)?;
         if !(u.magnitude.is_finite() && u.magnitude >= 0.0 && u.angle.is_finite()) {
             return Err(LateralError::invalid(
@@ -498,15 +517,6 @@ fn check_unbalances(model: &RotorModel, opts: &UnbalanceOptions) -> Result<(), L
                     "magnitude {} kg*m and angle {} rad must be finite (magnitude >= 0)",
                     u.magnitude, u.angle
                 ),
-            ));
-        }
-    }
-    for (k, u) in opts.moments.iter().enumerate() {
-        check_node(model, u.node, &format!("moment unbalance[{k}]"), true)?;
-        if !(u.magnitude.is_finite() && u.angle.is_finite()) {
-            return Err(LateralError::invalid(
-                format!("moment unbalance[{k}]"),
-                "magnitude and angle must be finite",
             ));
         }
     }

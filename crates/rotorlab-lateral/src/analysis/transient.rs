@@ -371,27 +371,7 @@ fn check(model: &RotorModel, opts: &TransientOptions) -> Result<(), LateralError
             format!("{h} s must be a finite time step > 0"),
         ));
     }
-    for (k, u) in opts.unbalances.iter().enumerate() {
-        if u.node >= model.n_shaft_nodes() {
-            return Err(LateralError::invalid(
-                format!("unbalance[{k}]"),
-                format!(
-                    "node {} does not exist; the model has shaft nodes 0 to {}",
-                    u.node,
-                    model.n_shaft_nodes() - 1
-                ),
-            ));
-        }
-        if !(u.magnitude.is_finite() && u.magnitude >= 0.0 && u.angle.is_finite()) {
-            return Err(LateralError::invalid(
-                format!("unbalance[{k}]"),
-                format!(
-                    "magnitude {} kg*m and angle {} rad must be finite (magnitude >= 0)",
-                    u.magnitude, u.angle
-                ),
-            ));
-        }
-    }
+    super::response::check_unbalance_list(model, &opts.unbalances)?;
     for &n in &opts.nodes {
         if n >= model.n_nodes() {
             return Err(LateralError::invalid(
