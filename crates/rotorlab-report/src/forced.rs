@@ -107,9 +107,7 @@ pub fn polar_chart(r: &UnbalanceResult) -> Chart {
                 (a * UM * co, -a * UM * s)
             })
             .collect();
-        lim = pts
-            .iter()
-            .fold(lim, |m, (x, y)| m.max(x.abs()).max(y.abs()));
+        lim = crate::max_abs(lim, &pts);
         // label the first and last speeds and the peak
         let n = pts.len();
         let peak = p
@@ -134,10 +132,7 @@ pub fn polar_chart(r: &UnbalanceResult) -> Chart {
                 .with_style(Style::line(c)),
         );
     }
-    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
-    chart.x = chart.x.with_range(-lim, lim);
-    chart.y = chart.y.with_range(-lim, lim);
-    chart
+    crate::centred(chart, lim)
 }
 
 /// Orbits of the reported nodes at speed index `k`: `x(t) = Re(X e^{iΩt})`, `y(t)` likewise,
@@ -165,9 +160,7 @@ pub fn orbit_chart(r: &UnbalanceResult, k: usize) -> Chart {
                 ((x[0] * co - x[1] * s) * UM, (y[0] * co - y[1] * s) * UM)
             })
             .collect();
-        lim = pts
-            .iter()
-            .fold(lim, |m, (a, b)| m.max(a.abs()).max(b.abs()));
+        lim = crate::max_abs(lim, &pts);
         let whirl = nr
             .whirl
             .get(k)
@@ -186,10 +179,7 @@ pub fn orbit_chart(r: &UnbalanceResult, k: usize) -> Chart {
                     .with_style(Style::markers(c, MarkerShape::Circle)),
             );
     }
-    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
-    chart.x = chart.x.with_range(-lim, lim);
-    chart.y = chart.y.with_range(-lim, lim);
-    chart
+    crate::centred(chart, lim)
 }
 
 fn bearing_marks(model: &RotorModel, mut chart: Chart) -> Chart {

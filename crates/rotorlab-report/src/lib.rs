@@ -18,3 +18,18 @@ pub mod torsion;
 pub mod transient;
 
 pub use rotorlab_plot::{Chart, Figure, PlotError, render_figure_svg, render_svg};
+
+/// The largest |x| or |y| of `pts`, and at least `lim` (the half-range of a plot centred on
+/// the origin: polar plots and orbits).
+pub(crate) fn max_abs(lim: f64, pts: &[(f64, f64)]) -> f64 {
+    pts.iter()
+        .fold(lim, |m, (a, b)| m.max(a.abs()).max(b.abs()))
+}
+
+/// Centre a polar plot or an orbit on the origin: both axes ±1.1 × `lim` (±1 when `lim` is 0).
+pub(crate) fn centred(mut chart: Chart, lim: f64) -> Chart {
+    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
+    chart.x = chart.x.with_range(-lim, lim);
+    chart.y = chart.y.with_range(-lim, lim);
+    chart
+}

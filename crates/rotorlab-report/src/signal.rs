@@ -158,9 +158,7 @@ pub fn polar_chart(
                 (v.amplitude * co, -v.amplitude * s)
             })
             .collect();
-        lim = pts
-            .iter()
-            .fold(lim, |m, (x, y)| m.max(x.abs()).max(y.abs()));
+        lim = crate::max_abs(lim, &pts);
         let peak = points
             .iter()
             .enumerate()
@@ -186,10 +184,7 @@ pub fn polar_chart(
                 .with_style(Style::line(c)),
         );
     }
-    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
-    chart.x = chart.x.with_range(-lim, lim);
-    chart.y = chart.y.with_range(-lim, lim);
-    chart
+    crate::centred(chart, lim)
 }
 
 /// Cascade (against speed, when the rows have speeds) or spectrogram (against time) in the marker

@@ -53,9 +53,7 @@ pub fn orbit_chart(r: &OrbitAnalysis, title: &str, revs: usize) -> Chart {
                 .iter()
                 .map(|&i| (raw.x[i] - mx, raw.y[i] - my))
                 .collect();
-            lim = pts
-                .iter()
-                .fold(lim, |m, (a, b)| m.max(a.abs()).max(b.abs()));
+            lim = crate::max_abs(lim, &pts);
             chart = chart.with_series(
                 Series::new(pts)
                     .named(format!(
@@ -83,9 +81,7 @@ pub fn orbit_chart(r: &OrbitAnalysis, title: &str, revs: usize) -> Chart {
         let c = palette(k);
         let e = &f.ellipse;
         let pts: Vec<(f64, f64)> = f.x.iter().copied().zip(f.y.iter().copied()).collect();
-        lim = pts
-            .iter()
-            .fold(lim, |m, (a, b)| m.max(a.abs()).max(b.abs()));
+        lim = crate::max_abs(lim, &pts);
         chart = chart
             .with_series(
                 Series::new(pts)
@@ -106,10 +102,7 @@ pub fn orbit_chart(r: &OrbitAnalysis, title: &str, revs: usize) -> Chart {
                     .with_style(Style::markers(c, MarkerShape::Circle)),
             );
     }
-    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
-    chart.x = chart.x.with_range(-lim, lim);
-    chart.y = chart.y.with_range(-lim, lim);
-    chart
+    crate::centred(chart, lim)
 }
 
 /// Full spectrum: backward lines at negative, forward lines at positive frequency, within
@@ -163,9 +156,7 @@ pub fn centerline_chart(c: &Centerline, title: &str) -> Chart {
             (a.min(*s), b.max(*s))
         });
     let bar = ColorBar::new("Speed (rpm)", smin, smax.max(smin + 1.0), Colormap::Viridis);
-    let mut lim = pts
-        .iter()
-        .fold(0.0f64, |m, (a, b)| m.max(a.abs()).max(b.abs()));
+    let mut lim = crate::max_abs(0.0, &pts);
     let mut chart = Chart::new(
         title,
         Axis::linear("x, horizontal (µm)"),
@@ -195,10 +186,7 @@ pub fn centerline_chart(c: &Centerline, title: &str) -> Chart {
                 .colored_by(&speeds, &bar),
         )
         .with_colorbar(bar);
-    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
-    chart.x = chart.x.with_range(-lim, lim);
-    chart.y = chart.y.with_range(-lim, lim);
-    chart
+    crate::centred(chart, lim)
 }
 
 /// Envelope spectrum up to `fmax` Hz with the fault lines' harmonics marked (triangles at the

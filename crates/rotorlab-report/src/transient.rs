@@ -51,19 +51,14 @@ pub fn orbit_chart(r: &TransientResult) -> Chart {
             .zip(&n.y_m)
             .map(|(x, y)| (x * UM, y * UM))
             .collect();
-        lim = pts
-            .iter()
-            .fold(lim, |m, (a, b)| m.max(a.abs()).max(b.abs()));
+        lim = crate::max_abs(lim, &pts);
         chart = chart.with_series(
             Series::new(pts)
                 .named(format!("node {}", n.node))
                 .with_style(Style::line(palette(k)).with_width(0.8)),
         );
     }
-    let lim = if lim > 0.0 { lim * 1.1 } else { 1.0 };
-    chart.x = chart.x.with_range(-lim, lim);
-    chart.y = chart.y.with_range(-lim, lim);
-    chart
+    crate::centred(chart, lim)
 }
 
 /// 1X amplitude per revolution (µm 0-pk, x and y of every output node) against speed (rpm),
