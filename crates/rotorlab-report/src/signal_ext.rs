@@ -163,6 +163,7 @@ pub fn centerline_chart(c: &Centerline, title: &str) -> Chart {
         Axis::linear("y, vertical (µm)"),
     )
     .with_size(700, 640)
+    .with_equal_aspect()
     .with_legend(LegendPosition::Hidden);
     if let Some(cl) = c.options.radial_clearance {
         let r = cl * um;
